@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(linework VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# Same arithmetic at every optimisation level and with every compiler:
+# no fused multiply-add contraction.
+add_compile_options(-ffp-contract=off)
+
+find_package(TinyGLTF REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+
+# --- the library --------------------------------------------------------
+file(GLOB LW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/*.cpp)
+add_library(rasterizer STATIC ${LW_SOURCES})
+target_include_directories(rasterizer
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer ${STB_INCLUDE_DIR})
+# tinygltf's implementation is compiled in our own translation unit
+# (rasterizer/tinygltf_impl.cpp), so only its header is used here.
+get_target_property(TINYGLTF_INC TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(rasterizer PRIVATE ${TINYGLTF_INC} /usr/include/nlohmann)
+target_link_libraries(rasterizer PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_options(rasterizer PRIVATE -Wall -Wextra)
+
+# --- the command --------------------------------------------------------
+file(GLOB LW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(linework ${LW_CLI_SOURCES})
+target_link_libraries(linework PRIVATE rasterizer CLI11::CLI11)
+target_compile_options(linework PRIVATE -Wall -Wextra)
+
+# --- tests ----------------------------------------------------------------
+option(LINEWORK_TESTS "Build the tests" ON)
+if(LINEWORK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,64 @@
+// Stage 4: clipping (CONVENTIONS.md sections 2 and 3). An edge is cut in
+// 3-D at the near plane s = s_min before projection, then its image is cut
+// to the image rectangle.
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+#include "stages.hpp"
+
+namespace lw {
+namespace {
+
+// Liang-Barsky: the parameter range of p->q inside [lo, hi]; false if none.
+bool clip_to_rect(dvec2 p, dvec2 q, dvec2 lo, dvec2 hi, double& t0, double& t1) {
+    t0 = 0.0;
+    t1 = 1.0;
+    const dvec2 d = q - p;
+    const double num[4] = {p.x - lo.x, hi.x - p.x, p.y - lo.y, hi.y - p.y};
+    const double den[4] = {-d.x, d.x, -d.y, d.y};
+    for (int i = 0; i < 4; ++i) {
+        if (den[i] == 0.0) {
+            if (num[i] < 0.0) return false;  // parallel and outside
+            continue;
+        }
+        const double t = num[i] / den[i];  // den t <= num
+        if (den[i] < 0.0) t0 = std::max(t0, t);  // entering
+        else t1 = std::min(t1, t);               // leaving
+    }
+    return t0 <= t1;
+}
+
+}  // namespace
+
+bool clip_edge(const Scene& scene, const Camera& cam, const Edge& edge, uint32_t id,
+               double s_min, double pad, ClippedEdge& out) {
+    dvec3 A = scene.positions[edge.a], B = scene.positions[edge.b];
+    double sA = view_distance(cam.frame, A), sB = view_distance(cam.frame, B);
+    // Cut in 3-D at s = s_min: the part behind is not drawn.
+    if (sA < s_min && sB < s_min) return false;
+    if (sA < s_min) {
+        A = A + (B - A) * ((s_min - sA) / (sB - sA));
+        sA = s_min;
+    } else if (sB < s_min) {
+        B = B + (A - B) * ((s_min - sB) / (sA - sB));
+        sB = s_min;
+    }
+    out.edge = id;
+    out.A = A;
+    out.B = B;
+    out.sA = sA;
+    out.sB = sB;
+    out.pa = to_pixel(cam, A);
+    out.pb = to_pixel(cam, B);
+    // Cut the image to the (padded) image rectangle.
+    return clip_to_rect(out.pa, out.pb, dvec2(-pad), dvec2(cam.width + pad, cam.height + pad), out.tau0, out.tau1);
+}
+
+dvec3 point_at(const Camera& cam, const ClippedEdge& e, double tau) {
+    // Perspective maps tau on pa->pb to t = tau sA / ((1 - tau) sB + tau sA) on A->B.
+    const double t = cam.orthographic ? tau : tau * e.sA / ((1.0 - tau) * e.sB + tau * e.sA);
+    return e.A + (e.B - e.A) * t;
+}
+
+}  // namespace lw

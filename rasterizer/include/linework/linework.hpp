@@ -1,0 +1,251 @@
+// linework: exact hidden-line drawings of glTF scenes.
+//
+// The one public header of the `rasterizer` library. The pipeline is
+//
+//     load_gltf -> make_camera -> render -> {svg_document, png_image, json_document}
+//
+// and `render()` itself names its stages (frame, project, edges, clip, split,
+// visibility, merge). The math is that of shared/spec/seed-notes.md
+// (problems 1-4); every choice the notes leave open is settled by
+// shared/spec/CONVENTIONS.md, cited below as "conv. §N".
+//
+// Units: scene coordinates are glTF metres (world space, after node
+// transforms); image coordinates are pixels with the origin at the top-left
+// corner, x right, y down, pixel centres at half-integers (conv. §3).
+// Angles in the API are degrees unless a name says otherwise.
+// Precision: double throughout the geometry.
+// Errors: every function that can fail throws lw::Error, whose what() is one
+// line naming the file, the glTF object (a JSON pointer such as
+// /meshes/0/primitives/1) and the problem. Nothing is returned half-built.
+// Ownership: all types are plain values; nothing holds pointers into another.
+// Thread safety: no global state; distinct calls may run concurrently.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace lw {
+
+using glm::dvec2;
+using glm::dvec3;
+
+inline constexpr const char* kVersion = "0.1.0";
+
+// The one exception type of the library: a message fit to print as it is.
+struct Error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// ---------------------------------------------------------------- scene --
+
+// A triangle of the scene: three indices into Scene::positions, all of one
+// mesh instance. Never degenerate (conv. §4: triangles with two equal welded
+// vertices or a zero cross product are dropped by the loader).
+struct Triangle {
+    uint32_t v[3];
+    uint32_t instance;  // index into Scene::instances
+};
+
+// A drawn segment from a glTF LINES / LINE_STRIP / LINE_LOOP primitive
+// (kind "line"; drawn, never an occluder). v[0] != v[1].
+struct Segment {
+    uint32_t v[2];
+    uint32_t instance;
+};
+
+// One mesh on one node (conv. §4: edges come from one instance, all its
+// primitives together). Its vertices are welded: two vertices of an
+// instance with equal world positions (as numbers, -0.0 == +0.0) are one.
+struct Instance {
+    uint32_t node = 0;             // glTF node index
+    uint32_t mesh = 0;             // glTF mesh index
+    uint32_t first_vertex = 0;     // its vertices: positions[first_vertex ...
+    uint32_t vertex_count = 0;     //                ... first_vertex + vertex_count)
+    uint32_t first_triangle = 0;   // its triangles, in primitive order, then
+    uint32_t triangle_count = 0;   //   triangle order within the primitive
+};
+
+// A camera found in the file, already placed in world space (conv. §3: the
+// node looks down its local -Z with +Y up).
+struct SceneCamera {
+    uint32_t node = 0;             // glTF node carrying it
+    uint32_t camera = 0;           // glTF camera index
+    dvec3 eye{0.0};                // node's world origin
+    dvec3 forward{0.0, 0.0, -1.0}; // t: node's world -Z axis (not normalized)
+    dvec3 up{0.0, 1.0, 0.0};       // u: node's world +Y axis (not normalized)
+    bool orthographic = false;
+    double yfov_rad = 0.0;         // perspective: vertical field of view
+    double ymag = 0.0;             // orthographic: half height
+    double aspect_ratio = 0.0;     // perspective aspectRatio, 0 when absent
+    double znear = 0.0;            // > 0 for perspective; >= 0 orthographic
+};
+
+// Everything the renderer needs of a glTF file, in world space.
+struct Scene {
+    std::vector<dvec3> positions;     // welded per instance
+    std::vector<Triangle> triangles;  // instance by instance
+    std::vector<Segment> lines;
+    std::vector<Instance> instances;
+    std::vector<SceneCamera> cameras; // depth-first scene order (conv. §3)
+    std::vector<std::string> notes;   // non-fatal remarks (POINTS ignored...)
+};
+
+// Reads a .gltf (external buffers, data: URIs) or .glb and returns its
+// default scene (else scene 0, else every root node). Throws lw::Error.
+Scene load_gltf(const std::string& path);
+
+// Axis-aligned world bounding box of every triangle and line vertex.
+// Empty scene: lo > hi (lo = +inf, hi = -inf).
+struct Bounds {
+    dvec3 lo{1e300}, hi{-1e300};
+    bool empty() const { return lo.x > hi.x; }
+    dvec3 center() const { return (lo + hi) * 0.5; }
+    double diagonal() const;  // |hi - lo|, 0 when empty
+};
+Bounds scene_bounds(const Scene& scene);
+Bounds instance_bounds(const Scene& scene, const Instance& inst);
+
+// ---------------------------------------------------------------- camera --
+
+// The camera frame of problem 1 (conv. §1). t_hat points into the scene.
+struct Frame {
+    dvec3 C{0.0};         // eye
+    dvec3 t_hat{0.0};     // t/|t|
+    dvec3 u_hat{0.0};     // u/|u|
+    dvec3 e1{0.0};        // normalize(t_hat x u_hat): paper x, right
+    dvec3 e2{0.0};        // e1 x t_hat: paper y, up
+    dvec3 e3{0.0};        // -t_hat (right-handed) or +t_hat (left-handed)
+    bool left_handed = false;
+};
+
+// Problem 1. Throws lw::Error when |t|, |u| or |t_hat x u_hat| is
+// (numerically) zero: the frame is undefined.
+Frame make_frame(dvec3 C, dvec3 t, dvec3 u, bool left_handed);
+
+// A frame plus how the paper maps to the image (conv. §2, §3).
+struct Camera {
+    Frame frame;
+    bool orthographic = false;
+    double yfov_deg = 45.0;    // perspective: vertical field of view
+    double ymag = 1.0;         // orthographic: half height of the view
+    double near = 1e-4;        // drawn points need s >= near; > 0
+    int width = 1024;          // image size in pixels
+    int height = 768;
+    double k = 0.0;            // pixels per paper unit (derived, conv. §3)
+};
+
+// Derives k from the image size and yfov_deg / ymag (conv. §3).
+Camera make_camera(const Frame& frame, bool orthographic, double yfov_deg,
+                   double ymag, double near, int width, int height);
+
+// Problem 2: depth d = (P - C).e3, view distance s = (P - C).t_hat.
+double depth(const Frame& f, dvec3 P);
+double view_distance(const Frame& f, dvec3 P);
+// Paper coordinates (x, y) of P: perspective divides by s (conv. §2),
+// orthographic does not. Undefined for s <= 0 in perspective.
+dvec2 paper(const Camera& cam, dvec3 P);
+// Image pixel of P: px = W/2 + k x, py = H/2 - k y (conv. §3).
+dvec2 to_pixel(const Camera& cam, dvec3 P);
+
+// What the user asked for; choose_camera() fills the rest in as conv. 2-3
+// say. Every field is optional.
+struct ViewRequest {
+    std::optional<dvec3> eye, target, up;  // world space
+    std::optional<double> fov_deg;         // perspective vertical field of view
+    std::optional<double> ortho;           // orthographic half-height (ymag)
+    std::optional<double> near;            // near distance along t^, > 0
+    std::optional<int> camera;             // index of the glTF camera node
+    std::optional<int> width, height;      // image size in pixels
+    bool left_handed = false;
+};
+
+// The camera of a render: with `eye`, that view (target: the bounding-box
+// centre, up: +Y, fov 45); else the file's camera number `camera` (default
+// the first); with no camera at all, a three-quarter view from the front
+// right, above, that fits the scene's bounding sphere. Size: the request's,
+// else round(768 aspectRatio) x 768 for a glTF perspective camera with an
+// aspect ratio, else 1024x768. Near: the request's, else the glTF camera's
+// znear, else 1e-4 of the scene diagonal. Throws lw::Error (bad camera
+// index, undefined frame). `notes` receives remarks worth printing.
+Camera choose_camera(const Scene& scene, const ViewRequest& req, std::vector<std::string>* notes = nullptr);
+
+// ----------------------------------------------------------------- render --
+
+enum class EdgeKind : uint8_t { boundary, nonmanifold, silhouette, crease, line, intersection, wire };
+const char* kind_name(EdgeKind k);  // "boundary", "nonmanifold", ...
+
+struct RenderOptions {
+    bool all_edges = false;      // --edges all: wire edges are drawn too
+    double crease_deg = 30.0;    // fold above this is a crease (conv. §4)
+    bool keep_hidden = false;    // also return hidden pieces (visible=false)
+    bool brute = false;          // reference path: no grids, every pair tested
+};
+
+// One output polyline: a maximal run of one edge with one visibility, in
+// image pixels, clipped to [0,W]x[0,H].
+struct Polyline {
+    std::vector<dvec2> points;   // >= 2 points
+    bool visible = true;
+    EdgeKind kind = EdgeKind::wire;
+    uint32_t edge = 0;           // id of the edge it came from (stable)
+};
+
+// Counts and times of one render, for --stats.
+struct RenderStats {
+    size_t triangles = 0, vertices = 0, edges = 0, drawn_edges = 0;
+    size_t by_kind[7] = {};
+    size_t outline_edges = 0, crossings = 0, pierces = 0, pieces = 0, rays = 0;
+    size_t polylines = 0, points = 0;
+    double seconds_edges = 0, seconds_clip = 0, seconds_split = 0,
+           seconds_visibility = 0, seconds_merge = 0;
+};
+
+struct Drawing {
+    Camera camera;
+    std::vector<Polyline> lines;  // in edge id order, then along the edge
+    RenderStats stats;
+};
+
+// The whole hidden-line pipeline for one camera. Deterministic.
+Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt);
+
+// --------------------------------------------------------------- outputs --
+
+// An RGBA colour, 8 bits a channel, straight alpha.
+struct Color {
+    uint8_t r = 0, g = 0, b = 0, a = 255;
+};
+// Parses "none", "#rgb", "#rrggbb", "#rrggbbaa" or a CSS colour name of
+// the basic 16 plus a few ("white", "black", "gray", ...). Throws lw::Error.
+Color parse_color(std::string_view text);
+
+struct Style {
+    double stroke_px = 1.5;                 // visible stroke width
+    Color visible{0, 0, 0, 255};
+    Color hidden{0x80, 0x80, 0x80, 255};
+    double hidden_stroke_px = 1.0;
+    std::vector<double> hidden_dash{4.0, 3.0};  // px, dash then gap ...
+    std::optional<Color> background = Color{255, 255, 255, 255};  // none: transparent
+};
+
+// SVG 1.1, viewBox="0 0 W H", <g id="visible"> then <g id="hidden">
+// (only when the drawing has hidden lines), round caps and joins.
+// Coordinates with 3 decimals, locale-independent.
+std::string svg_document(const Drawing& d, const Style& s);
+// PNG bytes (RGBA, 8 bit) of the same picture, antialiased.
+std::vector<uint8_t> png_image(const Drawing& d, const Style& s);
+// JSON of conv. §6.
+std::string json_document(const Drawing& d);
+
+// Writes bytes to path through a temporary file in the same directory and
+// a rename, so that a failure leaves nothing behind and nothing clobbered.
+void write_file_atomic(const std::string& path, std::string_view bytes);
+
+}  // namespace lw

@@ -1,0 +1,121 @@
+// Stage 5: where drawn edges are cut (CONVENTIONS.md section 5): 2-D
+// crossings with outline edges (notes, problem 3) and 3-D pierce points.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "stages.hpp"
+
+namespace lw {
+namespace {
+
+// |y| below this many pixels counts as on the line P1P2.
+constexpr double kOnLine = 1e-9;
+
+int sgn(double y) { return std::abs(y) <= kOnLine ? 0 : (y > 0 ? 1 : -1); }
+
+}  // namespace
+
+void segment_crossings(dvec2 P1, dvec2 P2, dvec2 Q1, dvec2 Q2, std::vector<double>& betas) {
+    const double L = glm::length(P2 - P1);
+    if (!(L > 0.0)) return;
+    const dvec2 u = (P2 - P1) / L;                           // u = (P2 - P1)/|P2 - P1|
+    const dvec2 v{-u.y, u.x};                                // v = u-perp
+    const dvec2 O = P1;                                      // origin O := P1
+    const double x1 = glm::dot(Q1 - O, u), y1 = glm::dot(Q1 - O, v);  // x1, y1
+    const double x2 = glm::dot(Q2 - O, u), y2 = glm::dot(Q2 - O, v);  // x2, y2
+    const int s1 = sgn(y1), s2 = sgn(y2);
+    auto keep = [&](double beta) {
+        if (beta >= 0.0 && beta <= 1.0) betas.push_back(beta);
+    };
+    if (s1 == 0 && s2 == 0) {  // collinear: both ends of the overlap
+        const double lo = std::max(0.0, std::min(x1, x2)), hi = std::min(L, std::max(x1, x2));
+        if (lo <= hi) {
+            keep(lo / L);
+            keep(hi / L);
+        }
+        return;
+    }
+    if (s1 == 0) return keep(x1 / L);  // Q1 touches P1P2's line
+    if (s2 == 0) return keep(x2 / L);  // Q2 touches it
+    if (s1 == s2) return;              // sgn(y1) = sgn(y2): same side, no crossing
+    const double alpha = y1 / (y1 - y2);                     // alpha = y1/(y1 - y2)
+    const dvec2 I = (1.0 - alpha) * Q1 + alpha * Q2;         // I = (1 - alpha)Q1 + alpha Q2
+    keep(glm::dot(I - P1, u) / L);                           // beta = |I - P1|/|P2 - P1| (signed)
+}
+
+double segment_pierce(dvec3 A, dvec3 B, dvec3 Q1, dvec3 Q2, dvec3 Q3) {
+    const RayHit h = ray_triangle(A, B - A, Q1, Q2, Q3);  // R = A, d = B - A (problem 4)
+    return h.hit && h.lambda > 0.0 && h.lambda < 1.0 ? h.lambda : -1.0;
+}
+
+}  // namespace lw
+
+namespace lw {
+
+Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool brute) {
+    Outlines o;
+    o.segs = std::move(segs);
+    o.brute = brute;
+    double length = 0;
+    for (const ClippedEdge& s : o.segs) {
+        o.p.push_back(s.pa + s.tau0 * (s.pb - s.pa));
+        o.q.push_back(s.pa + s.tau1 * (s.pb - s.pa));
+        length += glm::length(o.q.back() - o.p.back());
+    }
+    if (brute) return o;
+    // Cells about the mean outline length, within [4, 64] pixels.
+    const double mean = o.segs.empty() ? 64.0 : length / double(o.segs.size());
+    o.grid = ImageGrid(cam.width, cam.height, std::clamp(mean * 2.0, 4.0, 64.0));
+    o.cells.build(o.grid.cells(), o.segs.size(), [&](size_t i, auto emit) { o.grid.for_segment(o.p[i], o.q[i], emit); });
+    return o;
+}
+
+void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, const ClippedEdge& e,
+                const Outlines& outlines, const Occluders& occ, SplitScratch& scratch,
+                std::vector<double>& taus, SplitCounts& counts) {
+    const dvec2 P1 = e.pa + e.tau0 * (e.pb - e.pa), P2 = e.pa + e.tau1 * (e.pb - e.pa);
+    const double span = e.tau1 - e.tau0;
+    taus.clear();
+    taus.push_back(e.tau0);
+    taus.push_back(e.tau1);
+    // Crossings with the outlines near it (problem 3).
+    std::vector<double>& betas = scratch.betas;
+    betas.clear();
+    auto cross = [&](uint32_t i) {
+        if (outlines.segs[i].edge == e.edge) return;
+        segment_crossings(P1, P2, outlines.p[i], outlines.q[i], betas);
+    };
+    if (outlines.brute) {
+        for (uint32_t i = 0; i < outlines.segs.size(); ++i) cross(i);
+    } else {
+        scratch.seen_outlines.next_query();
+        outlines.grid.for_segment(P1, P2, [&](size_t c) {
+            for (const uint32_t* it = outlines.cells.begin(c); it != outlines.cells.end(c); ++it)
+                if (scratch.seen_outlines.first_visit(*it)) cross(*it);
+        });
+    }
+    counts.crossings += betas.size();
+    for (double b : betas) taus.push_back(e.tau0 + b * span);
+    // Points where the edge pierces a triangle in 3-D.
+    const Edge& edge = edges.edges[e.edge];
+    const uint32_t* inc = edges.incident.data() + edge.first_incident;
+    for_occluders_along(occ, P1, P2, scratch.seen_tris, [&](uint32_t t) {
+        if (std::find(inc, inc + edge.incident_count, t) != inc + edge.incident_count) return;
+        const Triangle& T = scene.triangles[t];
+        const double lam = segment_pierce(e.A, e.B, scene.positions[T.v[0]], scene.positions[T.v[1]],
+                                          scene.positions[T.v[2]]);
+        if (lam < 0) return;
+        // 3-D parameter to 2-D: tau = t sB / ((1 - t) sA + t sB).
+        const double tau = cam.orthographic ? lam : lam * e.sB / ((1.0 - lam) * e.sA + lam * e.sB);
+        if (tau > e.tau0 && tau < e.tau1) {
+            taus.push_back(tau);
+            ++counts.pierces;
+        }
+    });
+    std::sort(taus.begin(), taus.end());
+    taus.erase(std::unique(taus.begin(), taus.end()), taus.end());
+}
+
+}  // namespace lw

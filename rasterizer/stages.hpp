@@ -1,0 +1,140 @@
+// Internal types passed from one stage of render() to the next.
+// Each stage is a plain function from one of these to the next; render.cpp
+// strings them together.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "linework/linework.hpp"
+
+namespace lw {
+
+// Stage 3 (edges.cpp): one edge of the welded scene.
+struct Edge {
+    uint32_t a = 0, b = 0;          // vertex indices, a < b for triangle edges
+    EdgeKind kind = EdgeKind::wire;
+    bool drawn = false;             // drawn with the current --edges choice
+    bool outline = false;           // may change an occluder's coverage (conv. 5)
+    uint32_t first_incident = 0;    // its triangles: EdgeSet::incident[first ...
+    uint32_t incident_count = 0;    //   ... first + count), never hide it
+};
+
+struct EdgeSet {
+    std::vector<Edge> edges;           // sorted by (a, b); lines after triangle edges
+    std::vector<uint32_t> incident;    // triangle indices, grouped per edge
+    size_t paired_tjunctions = 0;      // boundary edges paired as in conv. 4
+};
+
+// Classifies every edge of the scene as conv. 4 says.
+EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bool all_edges);
+
+// Stage 4 (clip.cpp): an edge clipped in 3-D at s >= s_min and its image,
+// clipped to the image rectangle.
+struct ClippedEdge {
+    uint32_t edge = 0;     // index into EdgeSet::edges
+    dvec3 A{0.0}, B{0.0};  // 3-D ends after near clipping
+    double sA = 0, sB = 0; // their view distances
+    dvec2 pa{0.0}, pb{0.0};// their pixels
+    double tau0 = 0, tau1 = 1;  // the part of pa->pb inside the image
+};
+
+// Clips `edge` at s >= s_min; false when nothing is in front or in the image.
+// `pad` grows the image rectangle (pixels) for the 2-D clip.
+bool clip_edge(const Scene& scene, const Camera& cam, const Edge& edge, uint32_t id,
+               double s_min, double pad, ClippedEdge& out);
+
+// The 3-D point at 2-D parameter tau of pa->pb (perspective is projective:
+// tau is not the 3-D parameter).
+dvec3 point_at(const Camera& cam, const ClippedEdge& e, double tau);
+
+// Stage 5 (split.cpp): problem 3 for two 2-D segments. Appends to `betas` the
+// parameters on P1->P2 in [0, 1] where Q1Q2 meets it: one crossing, a
+// touching endpoint, or both ends of a collinear overlap.
+void segment_crossings(dvec2 P1, dvec2 P2, dvec2 Q1, dvec2 Q2, std::vector<double>& betas);
+
+// The parameter t in (0, 1) where segment AB pierces triangle Q1Q2Q3, or -1.
+double segment_pierce(dvec3 A, dvec3 B, dvec3 Q1, dvec3 Q2, dvec3 Q3);
+
+// Stage 6 (visibility.cpp): problem 4.
+struct RayHit {
+    bool hit = false;
+    double lambda = 0;            // Q = R + lambda d
+    double alpha1 = 0, alpha2 = 0, alpha3 = 0;
+};
+RayHit ray_triangle(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3);
+
+}  // namespace lw
+
+namespace lw {
+// Stage 3b (tjunction.cpp): a boundary edge AB of triangle `tri`.
+struct BoundaryEdge {
+    uint32_t a, b, tri;
+};
+// For each edge, the triangle it is paired with (conv. 4), or UINT32_MAX.
+std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<BoundaryEdge>& edges);
+}  // namespace lw
+
+#include "grid.hpp"
+
+namespace lw {
+
+// Stage 6 (visibility.cpp): every triangle that may hide something, indexed
+// by the image cells its projection covers.
+struct Occluders {
+    const Scene* scene = nullptr;
+    Camera cam;
+    double near_touch = 0;          // 1e-5 of the scene diagonal (conv. 5)
+    bool brute = false;             // test every triangle
+    ImageGrid grid;
+    CellLists cells;                // items are indices into `tris`
+    std::vector<uint32_t> tris;     // triangles that project into the image
+    std::vector<uint32_t> global;   // triangles reaching s <= 0: always tested
+};
+Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute);
+
+// Is point P (on a drawn edge, at image pixel `px`) hidden? `incident` are
+// the edge's own triangles, which never hide it. Counts one ray.
+bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident);
+
+// Calls f(triangle) once for every occluder whose image may meet p-q.
+template <class F>
+void for_occluders_along(const Occluders& occ, dvec2 p, dvec2 q, SeenStamps& seen, F&& f) {
+    for (uint32_t t : occ.global) f(t);
+    if (occ.brute) {
+        for (uint32_t t : occ.tris) f(t);
+        return;
+    }
+    seen.next_query();
+    occ.grid.for_segment(p, q, [&](size_t c) {
+        for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it)
+            if (seen.first_visit(*it)) f(occ.tris[*it]);
+    });
+}
+
+// Stage 5 (split.cpp): outline edges indexed by the image cells they cross.
+struct Outlines {
+    std::vector<ClippedEdge> segs;
+    std::vector<dvec2> p, q;        // each seg's part inside the image
+    bool brute = false;
+    ImageGrid grid;
+    CellLists cells;
+};
+Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool brute);
+
+// Scratch memory of one worker, reused edge after edge.
+struct SplitScratch {
+    SeenStamps seen_outlines, seen_tris;
+    std::vector<double> betas;
+};
+struct SplitCounts {
+    size_t crossings = 0, pierces = 0;
+};
+
+// The sorted, distinct parameters tau (on pa->pb) where drawn edge e is cut,
+// including its ends tau0 and tau1.
+void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, const ClippedEdge& e,
+                const Outlines& outlines, const Occluders& occ, SplitScratch& scratch,
+                std::vector<double>& taus, SplitCounts& counts);
+
+}  // namespace lw

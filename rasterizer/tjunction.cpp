@@ -1,0 +1,124 @@
+// Stage 3b: T-junction and crack pairing (CONVENTIONS.md section 4).
+// A boundary edge whose midpoint lies on or near another triangle of its
+// mesh instance is treated as shared with the nearest such triangle.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "grid.hpp"
+#include "stages.hpp"
+
+namespace lw {
+namespace {
+
+// Squared distance from p to triangle abc (closest point by Voronoi regions).
+double dist2_point_triangle(dvec3 p, dvec3 a, dvec3 b, dvec3 c) {
+    const dvec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+    auto d2of = [&](dvec3 q) { const dvec3 r = p - q; return glm::dot(r, r); };
+    if (d1 <= 0 && d2 <= 0) return d2of(a);                       // vertex a
+    const dvec3 bp = p - b;
+    const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) return d2of(b);                      // vertex b
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return d2of(a + ab * (d1 / (d1 - d3)));  // edge ab
+    const dvec3 cp = p - c;
+    const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) return d2of(c);                      // vertex c
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return d2of(a + ac * (d2 / (d2 - d6)));  // edge ac
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)              // edge bc
+        return d2of(b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
+    const double denom = 1.0 / (va + vb + vc);                    // inside the face
+    return d2of(a + ab * (vb * denom) + ac * (vc * denom));
+}
+
+// A uniform 3-D grid over one instance's triangles.
+struct Grid3 {
+    dvec3 lo{0.0};
+    double h = 1;
+    int n[3] = {1, 1, 1};
+    CellLists cells;
+
+    void cell_range(dvec3 a, dvec3 b, int i0[3], int i1[3]) const {
+        for (int k = 0; k < 3; ++k) {
+            i0[k] = std::clamp(int(std::floor((a[k] - lo[k]) / h)), 0, n[k] - 1);
+            i1[k] = std::clamp(int(std::floor((b[k] - lo[k]) / h)), 0, n[k] - 1);
+        }
+    }
+    template <class F>
+    void for_cells(dvec3 a, dvec3 b, F&& f) const {
+        int i0[3], i1[3];
+        cell_range(a, b, i0, i1);
+        for (int z = i0[2]; z <= i1[2]; ++z)
+            for (int y = i0[1]; y <= i1[1]; ++y)
+                for (int x = i0[0]; x <= i1[0]; ++x) f(size_t((z * n[1] + y) * n[0] + x));
+    }
+};
+
+Grid3 build_grid(const Scene& scene, const Instance& inst, const Bounds& box) {
+    Grid3 g;
+    const dvec3 ext = box.hi - box.lo;
+    const double longest = std::max({ext.x, ext.y, ext.z, 1e-300});
+    const double cells_per_axis = std::max(1.0, std::cbrt(double(inst.triangle_count)) * 1.5);
+    g.lo = box.lo;
+    g.h = longest / cells_per_axis;
+    for (int k = 0; k < 3; ++k) g.n[k] = std::clamp(int(std::ceil(ext[k] / g.h)), 1, 512);
+    const size_t ncells = size_t(g.n[0]) * g.n[1] * g.n[2];
+    g.cells.build(ncells, inst.triangle_count, [&](size_t i, auto emit) {
+        const Triangle& t = scene.triangles[inst.first_triangle + i];
+        const dvec3 p = scene.positions[t.v[0]], q = scene.positions[t.v[1]], r = scene.positions[t.v[2]];
+        g.for_cells(glm::min(p, glm::min(q, r)), glm::max(p, glm::max(q, r)), emit);
+    });
+    return g;
+}
+
+}  // namespace
+
+std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<BoundaryEdge>& edges) {
+    constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+    std::vector<uint32_t> partner(edges.size(), kNone);
+    // Boundary edges grouped by instance, in edge order.
+    std::vector<uint32_t> order(edges.size());
+    for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto inst_of = [&](uint32_t e) { return scene.triangles[edges[e].tri].instance; };
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return inst_of(x) < inst_of(y); });
+    SeenStamps seen;
+    for (size_t lo = 0; lo < order.size();) {
+        size_t hi = lo;
+        const uint32_t ii = inst_of(order[lo]);
+        while (hi < order.size() && inst_of(order[hi]) == ii) ++hi;
+        const Instance& inst = scene.instances[ii];
+        const Bounds box = instance_bounds(scene, inst);
+        const double tol = 1e-4 * box.diagonal();  // contact tolerance (conv. 4)
+        const Grid3 grid = build_grid(scene, inst, box);
+        seen.reset(inst.triangle_count);
+        for (size_t k = lo; k < hi; ++k) {
+            const BoundaryEdge& be = edges[order[k]];
+            const dvec3 M = 0.5 * (scene.positions[be.a] + scene.positions[be.b]);  // midpoint of AB
+            double best = tol * tol;
+            uint32_t best_tri = kNone;
+            seen.next_query();
+            grid.for_cells(M - dvec3(tol), M + dvec3(tol), [&](size_t c) {
+                for (const uint32_t* it = grid.cells.begin(c); it != grid.cells.end(c); ++it) {
+                    if (!seen.first_visit(*it)) continue;
+                    const uint32_t tri = inst.first_triangle + *it;
+                    if (tri == be.tri) continue;  // T is not ABC itself
+                    const Triangle& T = scene.triangles[tri];
+                    const double d2 = dist2_point_triangle(M, scene.positions[T.v[0]],
+                                                           scene.positions[T.v[1]], scene.positions[T.v[2]]);
+                    // nearest T; ties broken by primitive order, then triangle order
+                    if (d2 < best || (d2 == best && tri < best_tri)) { best = d2; best_tri = tri; }
+                }
+            });
+            partner[order[k]] = best_tri;
+        }
+        lo = hi;
+    }
+    return partner;
+}
+
+}  // namespace lw

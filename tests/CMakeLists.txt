@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB LW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(linework_tests ${LW_TEST_SOURCES})
+target_include_directories(linework_tests PRIVATE ${CMAKE_SOURCE_DIR}/rasterizer)
+target_link_libraries(linework_tests PRIVATE rasterizer GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_options(linework_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(linework_tests PRIVATE
+  LW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  LW_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+  LW_CLI="$<TARGET_FILE:linework>")
+add_dependencies(linework_tests linework)
+gtest_discover_tests(linework_tests DISCOVERY_TIMEOUT 60)
