@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "parallel.hpp"
 #include "stages.hpp"
 
 namespace lw {
@@ -64,29 +65,47 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     st.vertices = scene.positions.size();
 
     auto t0 = Clock::now();
-    const EdgeSet edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges);  // stage 3
+    const EdgeSet edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges);  // stage 3: edges
     st.seconds_edges = since(t0);
 
     t0 = Clock::now();
     std::vector<ClippedEdge> drawn, outline_segs;
-    clip_all(scene, cam, edges, diagonal, drawn, outline_segs);  // stage 4
-    const Outlines outlines = index_outlines(std::move(outline_segs), cam, opt.brute);
-    const Occluders occ = build_occluders(scene, cam, diagonal, opt.brute);
+    clip_all(scene, cam, edges, diagonal, drawn, outline_segs);  // stage 4: clip
     st.seconds_clip = since(t0);
 
-    SplitScratch scratch;
-    scratch.seen_outlines.reset(outlines.segs.size());
-    scratch.seen_tris.reset(occ.tris.size());
-    SplitCounts counts;
-    std::vector<double> taus;
-    for (const ClippedEdge& e : drawn) {
-        t0 = Clock::now();
-        split_edge(scene, cam, edges, e, outlines, occ, scratch, taus, counts);  // stage 5
-        st.seconds_split += since(t0);
-        t0 = Clock::now();
-        visible_runs(edges, cam, e, occ, taus, opt.keep_hidden, d.lines, st);  // stages 6, 7
-        st.seconds_visibility += since(t0);
+    t0 = Clock::now();
+    const Outlines outlines = index_outlines(std::move(outline_segs), cam, opt.brute);
+    const Occluders occ = build_occluders(scene, cam, diagonal, opt.brute);
+    st.seconds_index = since(t0);
+
+    // Stages 5-7 edge by edge, in chunks; chunk results joined in edge order.
+    t0 = Clock::now();
+    const int workers = worker_count(opt.threads);
+    std::vector<SplitScratch> scratch(static_cast<size_t>(workers));
+    for (SplitScratch& s : scratch) {
+        s.seen_outlines.reset(outlines.segs.size());
+        s.seen_tris.reset(occ.tris.size());
     }
+    constexpr size_t kChunk = 256;
+    std::vector<std::vector<Polyline>> chunk_lines((drawn.size() + kChunk - 1) / kChunk);
+    std::vector<RenderStats> chunk_stats(chunk_lines.size());
+    std::vector<SplitCounts> chunk_counts(chunk_lines.size());
+    parallel_chunks(drawn.size(), workers, kChunk, [&](int w, size_t c, size_t lo, size_t hi) {
+        SplitScratch& s = scratch[size_t(w)];
+        for (size_t i = lo; i < hi; ++i) {
+            split_edge(scene, cam, edges, drawn[i], outlines, occ, s, s.taus, chunk_counts[c]);  // stage 5: split
+            visible_runs(edges, cam, drawn[i], occ, s.taus, opt.keep_hidden, chunk_lines[c], chunk_stats[c]);  // 6, 7
+        }
+    });
+    for (size_t c = 0; c < chunk_lines.size(); ++c) {
+        d.lines.insert(d.lines.end(), std::make_move_iterator(chunk_lines[c].begin()),
+                       std::make_move_iterator(chunk_lines[c].end()));
+        st.crossings += chunk_counts[c].crossings;
+        st.pierces += chunk_counts[c].pierces;
+        st.rays += chunk_stats[c].rays;
+        st.pieces += chunk_stats[c].pieces;
+    }
+    st.seconds_split_visibility = since(t0);
 
     st.edges = edges.edges.size();
     for (const Edge& e : edges.edges) {
@@ -94,8 +113,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         st.drawn_edges += e.drawn;
     }
     st.outline_edges = outlines.segs.size();
-    st.crossings = counts.crossings;
-    st.pierces = counts.pierces;
+    st.drawn_in_view = drawn.size();
     st.polylines = d.lines.size();
     for (const Polyline& p : d.lines) st.points += p.points.size();
     return d;

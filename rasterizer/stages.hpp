@@ -125,7 +125,7 @@ Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool b
 // Scratch memory of one worker, reused edge after edge.
 struct SplitScratch {
     SeenStamps seen_outlines, seen_tris;
-    std::vector<double> betas;
+    std::vector<double> betas, taus;
 };
 struct SplitCounts {
     size_t crossings = 0, pierces = 0;

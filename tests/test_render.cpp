@@ -229,3 +229,23 @@ TEST(Edges, CreaseAngleDecidesCreases) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Render, SameLinesForEveryThreadCount) {
+    const lw::Scene s = lwtest::random_boxes(99, 150);  // ~1800 edges: several chunks
+    lw::RenderOptions one, many;
+    one.threads = 1;
+    many.threads = 5;
+    one.keep_hidden = many.keep_hidden = true;
+    const lw::Camera cam = look({9, 6, 11}, {0, 0, 0});
+    const lw::Drawing a = lw::render(s, cam, one), b = lw::render(s, cam, many);
+    ASSERT_EQ(a.lines.size(), b.lines.size());
+    EXPECT_GT(a.lines.size(), 600u);
+    for (size_t i = 0; i < a.lines.size(); ++i) {
+        EXPECT_EQ(a.lines[i].points, b.lines[i].points);
+        EXPECT_EQ(a.lines[i].edge, b.lines[i].edge);
+    }
+}
+
+}  // namespace

@@ -186,6 +186,7 @@ struct RenderOptions {
     double crease_deg = 30.0;    // fold above this is a crease (conv. §4)
     bool keep_hidden = false;    // also return hidden pieces (visible=false)
     bool brute = false;          // reference path: no grids, every pair tested
+    int threads = 0;             // worker threads; 0: all cores. Output never depends on it.
 };
 
 // One output polyline: a maximal run of one edge with one visibility, in
@@ -199,12 +200,12 @@ struct Polyline {
 
 // Counts and times of one render, for --stats.
 struct RenderStats {
-    size_t triangles = 0, vertices = 0, edges = 0, drawn_edges = 0;
+    size_t triangles = 0, vertices = 0, edges = 0, drawn_edges = 0, drawn_in_view = 0;
     size_t by_kind[7] = {};
     size_t outline_edges = 0, crossings = 0, pierces = 0, pieces = 0, rays = 0;
     size_t polylines = 0, points = 0;
-    double seconds_edges = 0, seconds_clip = 0, seconds_split = 0,
-           seconds_visibility = 0, seconds_merge = 0;
+    double seconds_edges = 0, seconds_clip = 0, seconds_index = 0,
+           seconds_split_visibility = 0;  // split, rays and merge run together per edge
 };
 
 struct Drawing {

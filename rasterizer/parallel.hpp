@@ -1,0 +1,52 @@
+// A fork-join loop over [0, n) in contiguous chunks, one std::thread per
+// worker. Each chunk's results go to its own slot, so callers that
+// concatenate slots in order get the same output for every thread count.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace lw {
+
+// Worker threads for a request (0: all cores).
+inline int worker_count(int requested) {
+    if (requested > 0) return requested;
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw == 0 ? 1 : int(std::min(hw, 64u));
+}
+
+// body(worker, chunk, begin, end) for chunks of [0, n); worker < workers
+// (for per-worker scratch). Returns the number of chunks.
+// Chunks are many more than workers (for balance) and fixed by n alone.
+template <class Body>
+size_t parallel_chunks(size_t n, int threads, size_t chunk_size, Body&& body) {
+    const size_t chunks = n == 0 ? 0 : (n + chunk_size - 1) / chunk_size;
+    const int workers = int(std::min<size_t>(size_t(worker_count(threads)), chunks));
+    if (workers <= 1) {
+        for (size_t c = 0; c < chunks; ++c) body(0, c, c * chunk_size, std::min(n, (c + 1) * chunk_size));
+        return chunks;
+    }
+    std::atomic<size_t> next{0};
+    std::vector<std::exception_ptr> errors(static_cast<size_t>(workers));
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w)
+        pool.emplace_back([&, w] {
+            try {
+                for (size_t c; (c = next.fetch_add(1)) < chunks;)
+                    body(w, c, c * chunk_size, std::min(n, (c + 1) * chunk_size));
+            } catch (...) {
+                errors[size_t(w)] = std::current_exception();
+                next = chunks;
+            }
+        });
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+    return chunks;
+}
+
+}  // namespace lw
