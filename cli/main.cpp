@@ -48,7 +48,7 @@ struct RenderArgs {
     std::string input, json, size, eye, target, up, edges = "feature", hidden = "none", background = "white";
     std::vector<std::string> outputs;
     double fov = 0, ortho = 0, near = 0, crease = 30, stroke = 1.5;
-    int camera = 0, threads = 0;
+    int camera = 0, threads = 0, stage = 4;
     bool left_handed = false, brute = false, stats = false;
 };
 
@@ -56,13 +56,13 @@ void print_stats(const lw::RenderStats& s, double load_s, double write_s) {
     std::fprintf(stderr,
                  "load        %8.3f s  triangles %zu, welded vertices %zu\n"
                  "edges       %8.3f s  edges %zu (boundary %zu, nonmanifold %zu, silhouette %zu, crease %zu,"
-                 " line %zu, wire %zu), drawn %zu\n"
+                 " line %zu, wire %zu), T-junction/crack pairs %zu, drawn %zu\n"
                  "clip        %8.3f s  drawn edges in view %zu, outline edges %zu\n"
                  "index       %8.3f s  occluder and outline grids\n"
                  "split+rays  %8.3f s  crossings %zu, pierces %zu, pieces %zu, rays %zu\n"
                  "output      %8.3f s  polylines %zu, points %zu\n",
                  load_s, s.triangles, s.vertices, s.seconds_edges, s.edges, s.by_kind[0], s.by_kind[1],
-                 s.by_kind[2], s.by_kind[3], s.by_kind[4], s.by_kind[6], s.drawn_edges, s.seconds_clip,
+                 s.by_kind[2], s.by_kind[3], s.by_kind[4], s.by_kind[6], s.paired_tjunctions, s.drawn_edges, s.seconds_clip,
                  s.drawn_in_view, s.outline_edges, s.seconds_index, s.seconds_split_visibility, s.crossings,
                  s.pierces, s.pieces, s.rays,
                  write_s, s.polylines, s.points);
@@ -110,6 +110,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
     opt.keep_hidden = a.hidden == "dashed";
     opt.brute = a.brute;
     opt.threads = a.threads;
+    opt.stage = a.stage;
 
     auto t0 = Clock::now();
     const lw::Scene scene = lw::load_gltf(a.input);
@@ -161,6 +162,10 @@ void add_render_options(CLI::App& r, RenderArgs& a) {
     r.add_flag("--brute", a.brute, "reference path: test every pair, no grids (slow)");
     r.add_option("--threads", a.threads, "worker threads (default 0: all cores); output is the same for any N")
         ->check(CLI::Range(0, 256));
+    r.add_option("--stage", a.stage,
+                 "stop after stage N: 1 frame and vertex projection (no lines), 2 projected edges without\n"
+                 "hidden-line removal, 3 split pieces, 4 visibility (default)")
+        ->check(CLI::Range(1, 4));
     r.add_flag("--stats", a.stats, "print per-stage times and counts on stderr");
 }
 

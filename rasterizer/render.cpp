@@ -54,6 +54,28 @@ void visible_runs(const EdgeSet& edges, const Camera& cam, const ClippedEdge& e,
         out.push_back({{pixel(taus[run_start]), pixel(taus.back())}, run_visible, edge.kind, e.edge});
 }
 
+// Stage 5 seen alone: every piece as a polyline of its own.
+void all_pieces(const EdgeSet& edges, const ClippedEdge& e, const std::vector<double>& taus,
+                std::vector<Polyline>& out) {
+    for (size_t i = 0; i + 1 < taus.size(); ++i)
+        out.push_back({{e.pa + taus[i] * (e.pb - e.pa), e.pa + taus[i + 1] * (e.pb - e.pa)}, true,
+                       edges.edges[e.edge].kind, e.edge});
+}
+
+void finish_stats(const EdgeSet& edges, size_t drawn_in_view, size_t outline_edges, Drawing& d) {
+    RenderStats& st = d.stats;
+    st.edges = edges.edges.size();
+    for (const Edge& e : edges.edges) {
+        ++st.by_kind[size_t(e.kind)];
+        st.drawn_edges += e.drawn;
+    }
+    st.paired_tjunctions = edges.paired_tjunctions;
+    st.outline_edges = outline_edges;
+    st.drawn_in_view = drawn_in_view;
+    st.polylines = d.lines.size();
+    for (const Polyline& p : d.lines) st.points += p.points.size();
+}
+
 }  // namespace
 
 Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) {
@@ -65,6 +87,12 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     st.vertices = scene.positions.size();
 
     auto t0 = Clock::now();
+    if (opt.stage <= 1) {  // frame and projection of every vertex (problems 1, 2)
+        std::vector<dvec2> pixels(scene.positions.size());
+        for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = to_pixel(cam, scene.positions[i]);
+        st.seconds_clip = since(t0);
+        return d;
+    }
     const EdgeSet edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges);  // stage 3: edges
     st.seconds_edges = since(t0);
 
@@ -72,6 +100,13 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     std::vector<ClippedEdge> drawn, outline_segs;
     clip_all(scene, cam, edges, diagonal, drawn, outline_segs);  // stage 4: clip
     st.seconds_clip = since(t0);
+    if (opt.stage == 2) {  // every drawn edge, projected and clipped, no hidden-line removal
+        for (const ClippedEdge& e : drawn)
+            d.lines.push_back({{e.pa + e.tau0 * (e.pb - e.pa), e.pa + e.tau1 * (e.pb - e.pa)}, true,
+                               edges.edges[e.edge].kind, e.edge});
+        finish_stats(edges, drawn.size(), 0, d);
+        return d;
+    }
 
     t0 = Clock::now();
     const Outlines outlines = index_outlines(std::move(outline_segs), cam, opt.brute);
@@ -94,6 +129,10 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         SplitScratch& s = scratch[size_t(w)];
         for (size_t i = lo; i < hi; ++i) {
             split_edge(scene, cam, edges, drawn[i], outlines, occ, s, s.taus, chunk_counts[c]);  // stage 5: split
+            if (opt.stage == 3) {
+                all_pieces(edges, drawn[i], s.taus, chunk_lines[c]);
+                continue;
+            }
             visible_runs(edges, cam, drawn[i], occ, s.taus, opt.keep_hidden, chunk_lines[c], chunk_stats[c]);  // 6, 7
         }
     });
@@ -107,15 +146,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     }
     st.seconds_split_visibility = since(t0);
 
-    st.edges = edges.edges.size();
-    for (const Edge& e : edges.edges) {
-        ++st.by_kind[size_t(e.kind)];
-        st.drawn_edges += e.drawn;
-    }
-    st.outline_edges = outlines.segs.size();
-    st.drawn_in_view = drawn.size();
-    st.polylines = d.lines.size();
-    for (const Polyline& p : d.lines) st.points += p.points.size();
+    finish_stats(edges, drawn.size(), outlines.segs.size(), d);
     return d;
 }
 

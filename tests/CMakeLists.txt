@@ -11,3 +11,6 @@ target_compile_definitions(linework_tests PRIVATE
   LW_CLI="$<TARGET_FILE:linework>")
 add_dependencies(linework_tests linework)
 gtest_discover_tests(linework_tests DISCOVERY_TIMEOUT 60)
+
+# Golden files: byte-for-byte, and the same for 1 and 4 threads.
+add_test(NAME golden COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:linework>)

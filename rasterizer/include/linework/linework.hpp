@@ -187,6 +187,11 @@ struct RenderOptions {
     bool keep_hidden = false;    // also return hidden pieces (visible=false)
     bool brute = false;          // reference path: no grids, every pair tested
     int threads = 0;             // worker threads; 0: all cores. Output never depends on it.
+    // Stop after stage N, to see the pipeline one step at a time:
+    // 1 frame and projection of every vertex (no lines), 2 every drawn edge
+    // clipped and projected (no hidden-line removal), 3 split into pieces
+    // (one polyline a piece, all "visible"), 4 visibility (the drawing).
+    int stage = 4;
 };
 
 // One output polyline: a maximal run of one edge with one visibility, in
@@ -201,6 +206,7 @@ struct Polyline {
 // Counts and times of one render, for --stats.
 struct RenderStats {
     size_t triangles = 0, vertices = 0, edges = 0, drawn_edges = 0, drawn_in_view = 0;
+    size_t paired_tjunctions = 0;  // boundary edges paired with a triangle (conv. 4)
     size_t by_kind[7] = {};
     size_t outline_edges = 0, crossings = 0, pierces = 0, pieces = 0, rays = 0;
     size_t polylines = 0, points = 0;
@@ -236,8 +242,8 @@ struct Style {
     std::optional<Color> background = Color{255, 255, 255, 255};  // none: transparent
 };
 
-// SVG 1.1, viewBox="0 0 W H", <g id="visible"> then <g id="hidden">
-// (only when the drawing has hidden lines), round caps and joins.
+// SVG 1.1, viewBox="0 0 W H": <g id="hidden"> first, underneath (only when
+// the drawing has hidden lines), then <g id="visible">; round caps and joins.
 // Coordinates with 3 decimals, locale-independent.
 std::string svg_document(const Drawing& d, const Style& s);
 // PNG bytes (RGBA, 8 bit) of the same picture, antialiased.

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Times the two benchmark inputs of issue 3 as whole `linework render`
+# processes (load, render, write SVG + PNG at 1024x1024), median of N runs,
+# next to the time of loading and projecting alone (`--stage 1`), and
+# the scaling over 62.5k .. 4M knot triangles.
+#   bench/run.sh [LINEWORK] [RUNS]      (defaults: build/linework, 5)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+lw=${1:-$root/build/linework}; runs=${2:-5}
+work=$(mktemp -d /tmp/linework-bench.XXXXXX)
+knot=$root/build/make_knot
+engine=$root/../shared/corpus/models/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
+engine_cam="--size 1024x1024 --eye 1435.813,1032.394,1429.812 --target 0,-44.465,-6 --up -0.33129,0.88345,-0.33129 --fov 18.0107"
+knot_cam="--size 1024x1024 --eye 3.8099,-4.7894,4.2259 --target 0.14739,0,0 --up -0.34865,0.45593,0.81888 --fov 30"
+
+# median wall seconds of `runs` runs of a command; peak RSS of the last in $peak_kb
+median() {
+  local times=() t
+  for _ in $(seq "$runs"); do
+    t=$( { /usr/bin/time -f "%e %M" "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1 )
+    times+=("${t% *}"); peak_kb=${t#* }
+  done
+  printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'
+}
+
+row() {  # name input camera
+  local name=$1 input=$2; shift 2
+  local full load
+  full=$(median "$lw" render "$input" "$@" -o "$work/out.svg" -o "$work/out.png")
+  local full_kb=$peak_kb
+  load=$(median "$lw" render "$input" "$@" --stage 1 --json "$work/out.json")
+  printf '| %-22s | %8s s | %8s s | %6.1fx | %7d MiB |\n' "$name" "$full" "$load" \
+    "$(echo "$full / $load" | bc -l)" "$((full_kb / 1024))"
+}
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%F)"
+echo "| input                  | whole run  | load+project | ratio | peak memory |"
+echo "|---|---|---|---|---|"
+[ -f "$engine" ] && row "engine (feature edges)" "$engine" $engine_cam
+for spec in "62.5k 250 125" "250k 500 250" "1M 2000 250" "4M 4000 500"; do
+  set -- $spec
+  "$knot" "$work/knot-$1.glb" "$2" "$3" >/dev/null
+  row "knot $1" "$work/knot-$1.glb" $knot_cam
+done
+rm -rf "$work"

@@ -1,0 +1,350 @@
+// PNG output: our own antialiased stroke rasterizer drawing what the SVG
+// says (round caps and joins, dashed hidden layer), encoded by stb.
+//
+// A layer (hidden, then visible) is the union of capsules: one around every
+// drawn piece of every segment (a whole segment when solid, each dash's
+// share of it when dashed). Coverage is area coverage by 4x4 supersampling,
+// samples at ((i+0.5)/4, (j+0.5)/4) in each pixel; a pixel's coverage is
+// the fraction of its 16 samples inside ANY capsule of the layer, kept as a
+// 16-bit mask per pixel. Capsules are scan-converted exactly: for each
+// sample row the capsule's cross-section is an interval (it is convex), and
+// the samples inside it are set as runs of bits.
+#include <linework/linework.hpp>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <vector>
+
+#include <glm/common.hpp>
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#endif
+#include <stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace lw {
+namespace {
+
+constexpr int kSub = 4;  // samples per pixel along each axis
+
+// One layer's sample masks: bit (4*j + i) of a pixel is sample (i, j).
+struct MaskLayer {
+    int w = 0, h = 0;
+    std::vector<uint16_t> bits;
+};
+
+// A closed interval of x, empty when lo > hi.
+struct Span {
+    double lo = INFINITY, hi = -INFINITY;
+    void add(double a, double b) {
+        lo = std::min(lo, a);
+        hi = std::max(hi, b);
+    }
+};
+
+// Same dash normalisation as the SVG writer: empty means solid.
+std::vector<double> effective_dash(const std::vector<double>& dash) {
+    double sum = 0.0;
+    for (double v : dash) {
+        if (!std::isfinite(v) || v < 0.0) return {};
+        sum += v;
+    }
+    if (!(sum > 0.0) || !std::isfinite(sum)) return {};
+    std::vector<double> out = dash;
+    if (out.size() % 2 == 1) out.insert(out.end(), dash.begin(), dash.end());
+    return out;
+}
+
+// x-range of the disk (c, r) on the line y = ys.
+void disk_span(dvec2 c, double r2, double ys, Span& s) {
+    const double dy = ys - c.y, q = r2 - dy * dy;
+    if (q < 0.0) return;
+    const double half = std::sqrt(q);
+    s.add(c.x - half, c.x + half);
+}
+
+// The body of a capsule (points whose projection falls on the segment,
+// within r of its line) as two x-intervals whose ends are linear in the
+// row: x in [lo_k + slope_k y, hi_k + slope_k y], y = ys - a.y, for rows
+// y in [ymin, ymax]. Precomputed once, so that a row costs no division.
+struct Body {
+    bool empty = true;
+    double ymin = -INFINITY, ymax = INFINITY;
+    double slope[2] = {0.0, 0.0};
+    double lo[2] = {-INFINITY, -INFINITY}, hi[2] = {INFINITY, INFINITY};
+};
+
+// One constraint m <= coef x + k y <= M (x, y relative to a) of the body:
+// an x-interval when coef != 0, else a range of rows.
+void body_constraint(Body& b, int i, double coef, double k, double m, double M) {
+    if (coef == 0.0) {
+        double y0 = m / k, y1 = M / k;  // k != 0: the segment is not a point
+        if (y0 > y1) std::swap(y0, y1);
+        b.ymin = std::max(b.ymin, y0);
+        b.ymax = std::min(b.ymax, y1);
+        return;
+    }
+    b.slope[i] = -k / coef;
+    b.lo[i] = m / coef;
+    b.hi[i] = M / coef;
+    if (coef < 0.0) std::swap(b.lo[i], b.hi[i]);
+}
+
+// The body of capsule (a, b, r).
+Body make_body(dvec2 a, dvec2 b, double r) {
+    Body body;
+    const dvec2 d = b - a;
+    const double len2 = d.x * d.x + d.y * d.y;
+    if (!(len2 > 0.0)) return body;
+    const double len = std::sqrt(len2);
+    body.empty = false;
+    // Along the segment: 0 <= (P - a).d <= |d|^2.
+    body_constraint(body, 0, d.x, d.y, 0.0, len2);
+    // Across it: |(P - a) x d| <= r |d|.
+    body_constraint(body, 1, -d.y, d.x, -r * len, r * len);
+    return body;
+}
+
+// Adds the body's x-range on row y (relative to a.y), offset by ax.
+void body_span(const Body& b, double ax, double y, Span& s) {
+    if (b.empty || y < b.ymin || y > b.ymax) return;
+    const double lo = std::max(b.lo[0] + b.slope[0] * y, b.lo[1] + b.slope[1] * y);
+    const double hi = std::min(b.hi[0] + b.slope[0] * y, b.hi[1] + b.slope[1] * y);
+    if (lo <= hi) s.add(ax + lo, ax + hi);
+}
+
+// Sets the bits of sample row `sy` (in sample units) for sample columns
+// c0..c1 (inclusive, already inside the image).
+void fill_run(MaskLayer& m, int sy, int c0, int c1) {
+    uint16_t* row = m.bits.data() + static_cast<size_t>(sy / kSub) * m.w;
+    const int shift = (sy % kSub) * kSub;
+    const int p0 = c0 / kSub, p1 = c1 / kSub;
+    // Low bits from column c0%4, high bits up to column c1%4.
+    const unsigned first = (0xFu << (c0 % kSub)) & 0xFu;
+    const unsigned last = 0xFu >> (kSub - 1 - c1 % kSub);
+    if (p0 == p1) {
+        row[p0] |= static_cast<uint16_t>((first & last) << shift);
+        return;
+    }
+    row[p0] |= static_cast<uint16_t>(first << shift);
+    const uint16_t full = static_cast<uint16_t>(0xFu << shift);
+    for (int p = p0 + 1; p < p1; ++p) row[p] |= full;
+    row[p1] |= static_cast<uint16_t>(last << shift);
+}
+
+// ceil(v) clamped to [lo, hi + 1] (hi + 1: nothing; also for NaN), lo >= 0.
+// Integer arithmetic: std::ceil is a library call on baseline x86-64.
+int ceil_clamped(double v, int lo, int hi) {
+    if (v != v || v > hi) return hi + 1;
+    if (v <= lo) return lo;
+    const int i = static_cast<int>(v);
+    return i < v ? i + 1 : i;
+}
+
+// floor(v) clamped to [lo - 1, hi] (lo - 1: nothing; also for NaN), lo >= 0.
+int floor_clamped(double v, int lo, int hi) {
+    if (v != v || v < lo) return lo - 1;
+    if (v >= hi) return hi;
+    return static_cast<int>(v);
+}
+
+// Sets every sample within r of segment ab. a and b must be moderate
+// (clipped near the image) so that the arithmetic stays exact enough.
+void draw_capsule(MaskLayer& m, dvec2 a, dvec2 b, double r) {
+    const int max_col = m.w * kSub - 1, max_row = m.h * kSub - 1;
+    // Sample rows the capsule can reach: (sy + 0.5)/4 in [ymin, ymax].
+    const double ymin = std::min(a.y, b.y) - r, ymax = std::max(a.y, b.y) + r;
+    const int r0 = ceil_clamped(ymin * kSub - 0.5, 0, max_row);
+    const int r1 = floor_clamped(ymax * kSub - 0.5, 0, max_row);
+    if (r0 > r1) return;
+    const Body body = make_body(a, b, r);
+    const double r2 = r * r;
+    for (int sy = r0; sy <= r1; ++sy) {
+        const double ys = (sy + 0.5) / kSub;
+        // Cross-section: union of the two end disks and the body.
+        Span s;
+        disk_span(a, r2, ys, s);
+        disk_span(b, r2, ys, s);
+        body_span(body, a.x, ys - a.y, s);
+        // Sample columns with (sx + 0.5)/4 in [lo, hi], clipped.
+        const int c0 = ceil_clamped(s.lo * kSub - 0.5, 0, max_col);
+        const int c1 = floor_clamped(s.hi * kSub - 0.5, 0, max_col);
+        if (c0 <= c1) fill_run(m, sy, c0, c1);
+    }
+}
+
+// Liang-Barsky: the parameter range [t0, t1] of a + t (b - a) inside the
+// rectangle [lo, hi]; false when the segment misses it.
+bool clip_segment(dvec2 a, dvec2 b, dvec2 lo, dvec2 hi, double& t0, double& t1) {
+    const dvec2 d = b - a;
+    if (!std::isfinite(d.x) || !std::isfinite(d.y)) return false;
+    t0 = 0.0;
+    t1 = 1.0;
+    const double p[4] = {-d.x, d.x, -d.y, d.y};
+    const double q[4] = {a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0.0) {
+            if (q[i] < 0.0) return false;
+            continue;
+        }
+        const double t = q[i] / p[i];
+        if (p[i] < 0.0) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+    }
+    return t0 <= t1;
+}
+
+// What one layer draws: the stroke radius and its dashes (empty: solid).
+struct Pen {
+    double r = 0.0;
+    std::vector<double> dash;
+    double period = 0.0;
+};
+
+// A dashed piece needing more dashes than this is drawn solid: its period
+// is then far below a sample spacing (or the input is absurd), and the
+// round caps close the gaps anyway.
+constexpr double kMaxDashes = 1e5;
+
+// Draws the dashes of the straight piece p0 p1, along which the pattern
+// stands at arc length `phase` (from the polyline's first point) at p0.
+void draw_dashed_piece(MaskLayer& m, dvec2 p0, dvec2 p1, double phase, const Pen& pen) {
+    const double len = std::hypot(p1.x - p0.x, p1.y - p0.y);
+    if (len / pen.period > kMaxDashes) {
+        draw_capsule(m, p0, p1, pen.r);
+        return;
+    }
+    const dvec2 dir = len > 0.0 ? (p1 - p0) / len : dvec2(0.0);
+    // Where the pattern stands at p0: entry i, `rem` of it left.
+    double q = std::fmod(phase, pen.period);
+    if (!std::isfinite(q)) q = 0.0;
+    size_t i = 0;
+    while (i + 1 < pen.dash.size() && q > pen.dash[i]) q -= pen.dash[i++];
+    double rem = std::max(pen.dash[i] - q, 0.0);
+    // Walk the pattern along the piece; even entries are dashes.
+    for (double pos = 0.0; pos <= len;) {
+        if (i % 2 == 0) draw_capsule(m, p0 + dir * pos, p0 + dir * std::min(pos + rem, len), pen.r);
+        pos += rem;
+        i = (i + 1) % pen.dash.size();
+        rem = pen.dash[i];
+    }
+}
+
+// Draws one polyline: a capsule per (clipped) segment or per dash piece.
+// The dash pattern runs on across vertices, from the first point.
+void draw_polyline(MaskLayer& m, const std::vector<dvec2>& pts, const Pen& pen) {
+    // Pieces further than r outside the image cannot touch it.
+    const double margin = pen.r + 1.0;
+    const dvec2 lo(-margin), hi(m.w + margin, m.h + margin);
+    double s = 0.0;  // arc length at the start of the current segment
+    for (size_t k = 0; k + 1 < pts.size(); ++k) {
+        const dvec2 a = pts[k], b = pts[k + 1];
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        double t0 = 0.0, t1 = 1.0;
+        if (clip_segment(a, b, lo, hi, t0, t1)) {
+            // The part near the image, clamped into the rectangle against
+            // rounding (and against nonsense from enormous coordinates).
+            const dvec2 p0 = glm::clamp(a + (b - a) * t0, lo, hi);
+            const dvec2 p1 = glm::clamp(a + (b - a) * t1, lo, hi);
+            if (pen.dash.empty()) draw_capsule(m, p0, p1, pen.r);
+            else draw_dashed_piece(m, p0, p1, s + t0 * len, pen);
+        }
+        s += len;
+    }
+}
+
+// Rounds a channel value to the nearest byte.
+uint8_t to_byte(double v) {
+    return static_cast<uint8_t>(std::clamp(v + 0.5, 0.0, 255.0));
+}
+
+// Number of samples set in a mask (portable: no popcnt instruction needed).
+int sample_count(uint16_t bits) {
+    unsigned v = bits;
+    v = v - ((v >> 1) & 0x5555u);
+    v = (v & 0x3333u) + ((v >> 2) & 0x3333u);
+    v = (v + (v >> 4)) & 0x0F0Fu;
+    return static_cast<int>((v + (v >> 8)) & 0x1Fu);
+}
+
+// Composites a colour with coverage mask/16 over straight-alpha RGBA8.
+void composite(std::vector<uint8_t>& rgba, const MaskLayer& m, Color c) {
+    const double cs[3] = {double(c.r), double(c.g), double(c.b)};
+    // Source alpha per sample count: colour alpha times coverage.
+    double alpha[kSub * kSub + 1];
+    for (int n = 0; n <= kSub * kSub; ++n) alpha[n] = (c.a / 255.0) * (n / 16.0);
+    for (size_t p = 0; p < m.bits.size(); ++p) {
+        if (!m.bits[p]) continue;
+        uint8_t* px = &rgba[p * 4];
+        const double as = alpha[sample_count(m.bits[p])];
+        const double ad = px[3] / 255.0;
+        const double ao = as + ad * (1.0 - as);
+        if (ao <= 0.0) continue;
+        // Source-over in premultiplied terms, back to straight alpha.
+        const double inv = 1.0 / ao, keep = ad * (1.0 - as);
+        for (int ch = 0; ch < 3; ++ch) px[ch] = to_byte((cs[ch] * as + px[ch] * keep) * inv);
+        px[3] = to_byte(ao * 255.0);
+    }
+}
+
+// Rasterizes and composites the polylines of one visibility.
+void draw_layer(std::vector<uint8_t>& rgba, MaskLayer& m, const Drawing& d, bool visible,
+                Color color, const Pen& pen) {
+    if (!(pen.r > 0.0) || !std::isfinite(pen.r) || color.a == 0) return;
+    std::fill(m.bits.begin(), m.bits.end(), uint16_t{0});
+    bool any = false;
+    for (const Polyline& p : d.lines) {
+        if (p.visible != visible || p.points.size() < 2) continue;
+        draw_polyline(m, p.points, pen);
+        any = true;
+    }
+    if (any) composite(rgba, m, color);
+}
+
+// stb callback: appends the encoded bytes.
+void append_bytes(void* ctx, void* data, int size) {
+    auto* out = static_cast<std::vector<uint8_t>*>(ctx);
+    const auto* p = static_cast<const uint8_t*>(data);
+    out->insert(out->end(), p, p + size);
+}
+
+}  // namespace
+
+std::vector<uint8_t> png_image(const Drawing& d, const Style& s) {
+    const int w = d.camera.width, h = d.camera.height;
+    // Sizes stb (int arithmetic) and the sample grid can handle.
+    if (w <= 0 || h <= 0 || (static_cast<long long>(w) * 4 + 1) * h > INT_MAX / 2)
+        throw Error("png: invalid image size " + std::to_string(w) + "x" + std::to_string(h));
+    // Background, or transparent black.
+    std::vector<uint8_t> rgba(static_cast<size_t>(w) * h * 4, 0);
+    if (s.background && s.background->a != 0)
+        for (size_t p = 0; p < rgba.size(); p += 4) {
+            rgba[p] = s.background->r;
+            rgba[p + 1] = s.background->g;
+            rgba[p + 2] = s.background->b;
+            rgba[p + 3] = s.background->a;
+        }
+    // Hidden layer (dashed) underneath, then the visible layer.
+    MaskLayer m{w, h, std::vector<uint16_t>(static_cast<size_t>(w) * h)};
+    Pen hidden{s.hidden_stroke_px / 2.0, effective_dash(s.hidden_dash), 0.0};
+    for (double v : hidden.dash) hidden.period += v;
+    draw_layer(rgba, m, d, false, s.hidden, hidden);
+    draw_layer(rgba, m, d, true, s.visible, Pen{s.stroke_px / 2.0, {}, 0.0});
+    // Encode.
+    std::vector<uint8_t> out;
+    if (!stbi_write_png_to_func(append_bytes, &out, w, h, 4, rgba.data(), w * 4))
+        throw Error("png: encoding failed");
+    return out;
+}
+
+}  // namespace lw
