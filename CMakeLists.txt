@@ -12,7 +12,6 @@ endif()
 # no fused multiply-add contraction.
 add_compile_options(-ffp-contract=off)
 
-find_package(TinyGLTF REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -25,10 +24,6 @@ add_library(rasterizer STATIC ${LW_SOURCES})
 target_include_directories(rasterizer
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer ${STB_INCLUDE_DIR})
-# tinygltf's implementation is compiled in our own translation unit
-# (rasterizer/tinygltf_impl.cpp), so only its header is used here.
-get_target_property(TINYGLTF_INC TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(rasterizer PRIVATE ${TINYGLTF_INC} /usr/include/nlohmann)
 target_link_libraries(rasterizer PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(rasterizer PRIVATE -Wall -Wextra)
 

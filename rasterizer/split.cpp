@@ -46,8 +46,9 @@ void segment_crossings(dvec2 P1, dvec2 P2, dvec2 Q1, dvec2 Q2, std::vector<doubl
 }
 
 double segment_pierce(dvec3 A, dvec3 B, dvec3 Q1, dvec3 Q2, dvec3 Q3) {
-    const RayHit h = ray_triangle(A, B - A, Q1, Q2, Q3);  // R = A, d = B - A (problem 4)
-    return h.hit && h.lambda > 0.0 && h.lambda < 1.0 ? h.lambda : -1.0;
+    // R = A, d = B - A (problem 4), met strictly between A and B.
+    const RayHit h = ray_triangle_within(A, B - A, Q1, Q2, Q3, triangle_normal(Q1, Q2, Q3), 0.0, 1.0);
+    return h.hit ? h.lambda : -1.0;
 }
 
 }  // namespace lw
@@ -101,12 +102,13 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
     // Points where the edge pierces a triangle in 3-D.
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
-    for_occluders_along(occ, P1, P2, scratch.seen_tris, [&](uint32_t t) {
+    for_occluders_along(occ, P1, P2, scratch.seen_tris, [&](uint32_t t, dvec3 n) {
         if (std::find(inc, inc + edge.incident_count, t) != inc + edge.incident_count) return;
         const Triangle& T = scene.triangles[t];
-        const double lam = segment_pierce(e.A, e.B, scene.positions[T.v[0]], scene.positions[T.v[1]],
-                                          scene.positions[T.v[2]]);
-        if (lam < 0) return;
+        const RayHit h = ray_triangle_within(e.A, e.B - e.A, scene.positions[T.v[0]], scene.positions[T.v[1]],
+                                             scene.positions[T.v[2]], n, 0.0, 1.0);
+        if (!h.hit) return;
+        const double lam = h.lambda;
         // 3-D parameter to 2-D: tau = t sB / ((1 - t) sA + t sB).
         const double tau = cam.orthographic ? lam : lam * e.sB / ((1.0 - lam) * e.sA + lam * e.sB);
         if (tau > e.tau0 && tau < e.tau1) {

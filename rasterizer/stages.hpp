@@ -63,6 +63,10 @@ struct RayHit {
     double alpha1 = 0, alpha2 = 0, alpha3 = 0;
 };
 RayHit ray_triangle(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3);
+// The normal n = v2 x v3 of problem 4 (not unit unless the sides are perpendicular).
+dvec3 triangle_normal(dvec3 Q1, dvec3 Q2, dvec3 Q3);
+// Problem 4 with n given, stopping early (hit = false) unless lo < lambda < hi.
+RayHit ray_triangle_within(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3, dvec3 n, double lo, double hi);
 
 }  // namespace lw
 
@@ -89,7 +93,9 @@ struct Occluders {
     ImageGrid grid;
     CellLists cells;                // items are indices into `tris`
     std::vector<uint32_t> tris;     // triangles that project into the image
+    std::vector<dvec3> normals;     // n of problem 4 for each of `tris`
     std::vector<uint32_t> global;   // triangles reaching s <= 0: always tested
+    std::vector<dvec3> global_normals;
 };
 Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute);
 
@@ -97,18 +103,18 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
 // the edge's own triangles, which never hide it. Counts one ray.
 bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident);
 
-// Calls f(triangle) once for every occluder whose image may meet p-q.
+// Calls f(triangle, n) once for every occluder whose image may meet p-q.
 template <class F>
 void for_occluders_along(const Occluders& occ, dvec2 p, dvec2 q, SeenStamps& seen, F&& f) {
-    for (uint32_t t : occ.global) f(t);
+    for (size_t i = 0; i < occ.global.size(); ++i) f(occ.global[i], occ.global_normals[i]);
     if (occ.brute) {
-        for (uint32_t t : occ.tris) f(t);
+        for (size_t i = 0; i < occ.tris.size(); ++i) f(occ.tris[i], occ.normals[i]);
         return;
     }
     seen.next_query();
     occ.grid.for_segment(p, q, [&](size_t c) {
         for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it)
-            if (seen.first_visit(*it)) f(occ.tris[*it]);
+            if (seen.first_visit(*it)) f(occ.tris[*it], occ.normals[*it]);
     });
 }
 

@@ -1,0 +1,625 @@
+// lw::load_gltf: a glTF 2.0 file (.gltf or .glb) to a Scene in world space.
+//
+// Steps: read the file; split a GLB into its chunks; parse the JSON; check
+// the asset version and the required extensions; read the byte side
+// (buffers, views, accessors: load_accessors.cpp); decode every mesh; read
+// cameras and nodes; check the node hierarchy (one parent each, no cycles);
+// pick the scene; walk it depth-first; place every mesh instance
+// (transform, weld, drop degenerate triangles: conv. §4) and every camera
+// (conv. §3).
+#include "accessor.hpp"
+#include "linework/linework.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace lw {
+namespace {
+
+using glm::dmat4;
+using gltf::array_member;
+using gltf::at;
+using gltf::Data;
+using gltf::fail;
+using gltf::find;
+using gltf::index_member;
+using gltf::Json;
+using gltf::need_object;
+using gltf::number_member;
+using gltf::numbers_member;
+using gltf::read_indices;
+using gltf::read_values;
+using gltf::required;
+using gltf::to_index;
+using gltf::uint_member;
+
+constexpr uint32_t kNone = ~uint32_t{0};
+
+// ------------------------------------------------------- file and JSON --
+
+std::vector<uint8_t> read_file(const std::string& path) {
+    // A regular, non-empty file of at most 4 GiB (a GLB's own limit).
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st)) fail("", "no such file");
+    if (fs::is_directory(st)) fail("", "is a directory, not a glTF file");
+    if (!fs::is_regular_file(st)) fail("", "not a regular file");
+    const uint64_t size = fs::file_size(path, ec);
+    if (ec) fail("", "cannot read: " + ec.message());
+    if (size == 0) fail("", "empty file");
+    if (size > (uint64_t{1} << 32)) fail("", "file larger than 4 GiB");
+    std::vector<uint8_t> bytes(size);
+    std::ifstream in(path, std::ios::binary);
+    in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size));
+    if (!in) fail("", "cannot read the file");
+    return bytes;
+}
+
+Json parse_json(std::string_view text) {
+    // nlohmann's message without its "[json.exception...] " tag, one short line.
+    try {
+        return Json::parse(text.begin(), text.end());
+    } catch (const Json::exception& e) {
+        std::string what = e.what();
+        if (size_t tag = what.find("] "); what.starts_with("[json") && tag != std::string::npos) what.erase(0, tag + 2);
+        if (what.size() > 200) what = what.substr(0, 200) + "...";
+        fail("", "invalid JSON: " + what);
+    }
+}
+
+void check_asset(const Json& root) {
+    // glTF 2.x only: asset.version "2.<minor>".
+    if (!root.is_object()) fail("", "invalid glTF: the JSON root is not an object");
+    const Json& asset = required(root, "asset", "");
+    need_object(asset, "/asset");
+    const Json& v = required(asset, "version", "/asset");
+    const std::string s = v.is_string() ? v.get<std::string>() : gltf::shown(v);
+    const bool digits = s.size() > 2 && s.find_first_not_of("0123456789", 2) == std::string::npos;
+    if (!v.is_string() || !s.starts_with("2.") || !digits)
+        fail("/asset/version", "glTF version " + s + " is not supported (only 2.x)");
+}
+
+bool ignorable_extension(std::string_view e) {
+    // Extensions that change nothing a line drawing shows, plus the two we read.
+    return e == "KHR_mesh_quantization" || e == "EXT_mesh_gpu_instancing" || e == "KHR_texture_transform" ||
+           e.starts_with("KHR_materials_") || e == "KHR_lights_punctual" || e == "KHR_texture_basisu" ||
+           e == "EXT_texture_webp" || e == "EXT_texture_avif" || e == "KHR_animation_pointer" ||
+           e == "KHR_xmp_json_ld";
+}
+
+void check_required_extensions(const Json& root) {
+    const Json* req = array_member(root, "extensionsRequired", "");
+    for (size_t i = 0; req && i < req->size(); ++i) {
+        const Json& e = (*req)[i];
+        if (!e.is_string()) fail(at("/extensionsRequired", i), "expected a string");
+        if (!ignorable_extension(e.get<std::string>()))
+            fail(at("/extensionsRequired", i),
+                 "requires extension " + e.get<std::string>() + ", which linework cannot decode");
+    }
+}
+
+// --------------------------------------------------------------- meshes --
+
+enum Mode : int { kPoints = 0, kLines, kLineLoop, kLineStrip, kTriangles, kTriangleStrip, kTriangleFan };
+
+struct PrimitiveRef {
+    int mode = kTriangles;
+    std::optional<uint32_t> position, indices;  // accessor indices
+};
+
+// One primitive decoded in its mesh's local space.
+struct Geometry {
+    uint32_t position_accessor = 0;
+    std::vector<glm::dvec3> positions;
+    std::vector<uint32_t> triangles;  // 3 local vertex indices each
+    std::vector<uint32_t> segments;   // 2 local vertex indices each
+};
+
+// Every attribute (and morph target) names an accessor; all agree on count.
+void check_attributes(const Json& attrs, const std::string& ptr, const Data& d, PrimitiveRef& out,
+                      std::optional<uint32_t>& count) {
+    need_object(attrs, ptr);
+    for (const auto& [name, v] : attrs.items()) {
+        const uint32_t acc = to_index(v, at(ptr, name), d.accessors.size(), "accessors");
+        if (count && d.accessors[acc].count != *count) fail(at(ptr, name), "count differs from the other attributes'");
+        count = d.accessors[acc].count;
+        if (name == "POSITION") out.position = acc;
+    }
+}
+
+PrimitiveRef read_primitive(const Json& p, const std::string& ptr, const Data& d) {
+    need_object(p, ptr);
+    PrimitiveRef out;
+    std::optional<uint32_t> count;
+    check_attributes(required(p, "attributes", ptr), at(ptr, "attributes"), d, out, count);
+    out.indices = index_member(p, "indices", ptr, d.accessors.size(), "accessors");
+    const uint64_t mode = uint_member(p, "mode", ptr, kTriangles);
+    if (mode > kTriangleFan) fail(at(ptr, "mode"), "invalid mode " + std::to_string(mode));
+    out.mode = int(mode);
+    if (const Json* targets = array_member(p, "targets", ptr))
+        for (size_t t = 0; t < targets->size(); ++t) {
+            PrimitiveRef ignored;
+            check_attributes((*targets)[t], at(at(ptr, "targets"), t), d, ignored, count);
+        }
+    return out;
+}
+
+// The vertex order of a primitive: its indices, else 0 .. count-1.
+std::vector<uint32_t> vertex_order(const Data& d, const PrimitiveRef& p, uint32_t count) {
+    if (p.indices) return read_indices(d, *p.indices, count);
+    std::vector<uint32_t> order(count);
+    for (uint32_t i = 0; i < count; ++i) order[i] = i;
+    return order;
+}
+
+// Triangles and segments of the primitive's mode, as local vertex indices.
+void assemble(int mode, const std::vector<uint32_t>& o, Geometry& g) {
+    const size_t n = o.size();
+    auto tri = [&](size_t a, size_t b, size_t c) { g.triangles.insert(g.triangles.end(), {o[a], o[b], o[c]}); };
+    auto seg = [&](size_t a, size_t b) { g.segments.insert(g.segments.end(), {o[a], o[b]}); };
+    if (mode == kTriangles) for (size_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2);
+    if (mode == kTriangleStrip) for (size_t i = 0; i + 2 < n; ++i) tri(i, i + 1, i + 2);
+    if (mode == kTriangleFan) for (size_t i = 0; i + 2 < n; ++i) tri(0, i + 1, i + 2);
+    if (mode == kLines) for (size_t i = 0; i + 1 < n; i += 2) seg(i, i + 1);
+    if (mode == kLineStrip || mode == kLineLoop) for (size_t i = 0; i + 1 < n; ++i) seg(i, i + 1);
+    if (mode == kLineLoop && n > 2) seg(n - 1, 0);
+}
+
+// Reads and checks /meshes (references, modes, attribute counts).
+std::vector<std::vector<PrimitiveRef>> read_meshes(const Json& root, const Data& d) {
+    std::vector<std::vector<PrimitiveRef>> meshes;
+    const Json* ms = array_member(root, "meshes", "");
+    for (size_t i = 0; ms && i < ms->size(); ++i) {
+        const std::string ptr = at("/meshes", i);
+        need_object((*ms)[i], ptr);
+        const Json* prims = array_member((*ms)[i], "primitives", ptr);
+        if (!prims || prims->empty()) fail(at(ptr, "primitives"), "a mesh needs at least one primitive");
+        meshes.emplace_back();
+        for (size_t j = 0; j < prims->size(); ++j)
+            meshes.back().push_back(read_primitive((*prims)[j], at(at(ptr, "primitives"), j), d));
+    }
+    return meshes;
+}
+
+// Decodes a mesh's primitives; remarks ("<pointer>: POINTS primitive
+// ignored") go to `notes`.
+std::vector<Geometry> decode_mesh(const Data& d, const std::vector<PrimitiveRef>& prims,
+                                  uint32_t mesh, std::vector<std::string>& notes) {
+    std::vector<Geometry> out;
+    for (size_t j = 0; j < prims.size(); ++j) {
+        const PrimitiveRef& p = prims[j];
+        const std::string ptr = at(at(at("/meshes", mesh), "primitives"), j);
+        // POINTS and primitives without positions draw nothing: say so.
+        if (p.mode == kPoints) { notes.push_back(ptr + ": POINTS primitive ignored"); continue; }
+        if (!p.position) { notes.push_back(ptr + ": primitive without POSITION ignored"); continue; }
+        Geometry g;
+        g.position_accessor = *p.position;
+        const std::vector<double> v = read_values(d, *p.position, 3, {5126, 5120, 5121, 5122, 5123});
+        for (size_t i = 0; i < v.size(); i += 3) g.positions.emplace_back(v[i], v[i + 1], v[i + 2]);
+        assemble(p.mode, vertex_order(d, p, uint32_t(g.positions.size())), g);
+        out.push_back(std::move(g));
+    }
+    return out;
+}
+
+// ------------------------------------------------------------- cameras --
+
+struct CameraInfo {
+    bool ortho = false;
+    double yfov = 0.0, ymag = 0.0, aspect = 0.0, znear = 0.0;
+};
+
+void read_perspective(const Json& p, const std::string& ptr, CameraInfo& c) {
+    c.yfov = number_member(p, "yfov", ptr, std::nullopt);
+    c.znear = number_member(p, "znear", ptr, std::nullopt);
+    c.aspect = number_member(p, "aspectRatio", ptr, 0.0);
+    const double zfar = number_member(p, "zfar", ptr, std::numeric_limits<double>::infinity());
+    if (!(c.yfov > 0.0)) fail(at(ptr, "yfov"), "must be > 0");
+    if (!(c.znear > 0.0)) fail(at(ptr, "znear"), "must be > 0");
+    if (find(p, "aspectRatio") && !(c.aspect > 0.0)) fail(at(ptr, "aspectRatio"), "must be > 0");
+    if (!(zfar > c.znear)) fail(at(ptr, "zfar"), "must be greater than znear");
+}
+
+void read_orthographic(const Json& o, const std::string& ptr, CameraInfo& c) {
+    const double xmag = number_member(o, "xmag", ptr, std::nullopt);
+    c.ymag = number_member(o, "ymag", ptr, std::nullopt);
+    c.znear = number_member(o, "znear", ptr, std::nullopt);
+    const double zfar = number_member(o, "zfar", ptr, std::nullopt);
+    if (xmag == 0.0) fail(at(ptr, "xmag"), "must not be zero");
+    if (c.ymag == 0.0) fail(at(ptr, "ymag"), "must not be zero");
+    if (c.znear < 0.0) fail(at(ptr, "znear"), "must be >= 0");
+    if (!(zfar > c.znear)) fail(at(ptr, "zfar"), "must be greater than znear");
+}
+
+std::vector<CameraInfo> read_cameras(const Json& root) {
+    std::vector<CameraInfo> out;
+    const Json* cams = array_member(root, "cameras", "");
+    for (size_t i = 0; cams && i < cams->size(); ++i) {
+        const Json& c = (*cams)[i];
+        const std::string ptr = at("/cameras", i);
+        need_object(c, ptr);
+        const Json& type = required(c, "type", ptr);
+        CameraInfo info;
+        info.ortho = type == "orthographic";
+        if (!info.ortho && type != "perspective") fail(at(ptr, "type"), "must be perspective or orthographic");
+        const char* kind = info.ortho ? "orthographic" : "perspective";
+        if (find(c, info.ortho ? "perspective" : "orthographic")) fail(ptr, "has both perspective and orthographic");
+        const Json& params = required(c, kind, ptr);
+        need_object(params, at(ptr, kind));
+        if (info.ortho) read_orthographic(params, at(ptr, kind), info);
+        else read_perspective(params, at(ptr, kind), info);
+        out.push_back(info);
+    }
+    return out;
+}
+
+// --------------------------------------------------------------- nodes --
+
+struct NodeInfo {
+    std::vector<uint32_t> children;
+    std::optional<uint32_t> mesh, camera;
+    dmat4 local{1.0};
+    std::vector<dmat4> instances;  // EXT_mesh_gpu_instancing; empty: none
+};
+
+// T * R * S with a unit quaternion (x, y, z, w); a rotation far from unit
+// length is an error, a near one is normalized.
+dmat4 trs(const std::vector<double>& t, const std::vector<double>& r, const std::vector<double>& s,
+          const std::string& rotation_ptr) {
+    const glm::dvec3 T = t.empty() ? glm::dvec3(0.0) : glm::dvec3(t[0], t[1], t[2]);
+    const glm::dvec3 S = s.empty() ? glm::dvec3(1.0) : glm::dvec3(s[0], s[1], s[2]);
+    glm::dquat q = r.empty() ? glm::dquat(1.0, 0.0, 0.0, 0.0) : glm::dquat(r[3], r[0], r[1], r[2]);
+    const double len = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    if (std::abs(len - 1.0) > 1e-3) fail(rotation_ptr, "rotation quaternion is not of unit length");
+    q = glm::dquat(q.w / len, q.x / len, q.y / len, q.z / len);
+    return glm::translate(dmat4(1.0), T) * glm::mat4_cast(q) * glm::scale(dmat4(1.0), S);
+}
+
+dmat4 local_matrix(const Json& n, const std::string& ptr) {
+    // Either an affine column-major matrix or TRS, never both.
+    const std::vector<double> m = numbers_member(n, "matrix", ptr, 16);
+    const std::vector<double> t = numbers_member(n, "translation", ptr, 3);
+    const std::vector<double> r = numbers_member(n, "rotation", ptr, 4);
+    const std::vector<double> s = numbers_member(n, "scale", ptr, 3);
+    if (m.empty()) return trs(t, r, s, at(ptr, "rotation"));
+    if (!t.empty() || !r.empty() || !s.empty()) fail(ptr, "has both matrix and translation/rotation/scale");
+    dmat4 M;
+    for (int c = 0; c < 4; ++c)
+        for (int row = 0; row < 4; ++row) M[c][row] = m[size_t(c * 4 + row)];
+    if (M[0][3] != 0.0 || M[1][3] != 0.0 || M[2][3] != 0.0 || M[3][3] != 1.0)
+        fail(at(ptr, "matrix"), "matrix is not affine (its last row must be 0 0 0 1)");
+    return M;
+}
+
+// The per-instance transforms of EXT_mesh_gpu_instancing, if the node has it.
+std::vector<dmat4> gpu_instances(const Json& n, const std::string& ptr, const Data& d) {
+    const Json* ext = find(n, "extensions");
+    const Json* inst = ext && ext->is_object() ? find(*ext, "EXT_mesh_gpu_instancing") : nullptr;
+    if (!inst) return {};
+    const std::string ip = at(at(ptr, "extensions"), "EXT_mesh_gpu_instancing"), ap = at(ip, "attributes");
+    need_object(*inst, ip);
+    const Json& attrs = required(*inst, "attributes", ip);
+    need_object(attrs, ap);
+    const auto t = index_member(attrs, "TRANSLATION", ap, d.accessors.size(), "accessors");
+    const auto r = index_member(attrs, "ROTATION", ap, d.accessors.size(), "accessors");
+    const auto s = index_member(attrs, "SCALE", ap, d.accessors.size(), "accessors");
+    const std::optional<uint32_t> first = t ? t : r ? r : s;
+    if (!first) return {};
+    const uint32_t count = d.accessors[*first].count;
+    for (auto a : {t, r, s})
+        if (a && d.accessors[*a].count != count) fail(ap, "attributes differ in count");
+    const auto read = [&](std::optional<uint32_t> a, int n, std::initializer_list<int> types) {
+        return a ? read_values(d, *a, n, types) : std::vector<double>();
+    };
+    const std::vector<double> T = read(t, 3, {5126, 5120, 5121, 5122, 5123});
+    const std::vector<double> R = read(r, 4, {5126, 5120, 5122});
+    const std::vector<double> S = read(s, 3, {5126, 5120, 5121, 5122, 5123});
+    std::vector<dmat4> out;
+    for (size_t i = 0; i < count; ++i) {
+        auto part = [i](const std::vector<double>& v, size_t n) {
+            return v.empty() ? std::vector<double>() : std::vector<double>(v.begin() + long(i * n), v.begin() + long(i * n + n));
+        };
+        out.push_back(trs(part(T, 3), part(R, 4), part(S, 3), at("/accessors", r.value_or(0))));
+    }
+    return out;
+}
+
+std::vector<NodeInfo> read_nodes(const Json& root, const Data& d, size_t meshes, size_t cameras) {
+    std::vector<NodeInfo> out;
+    const Json* nodes = array_member(root, "nodes", "");
+    const size_t n = nodes ? nodes->size() : 0;
+    for (size_t i = 0; i < n; ++i) {
+        const Json& j = (*nodes)[i];
+        const std::string ptr = at("/nodes", i);
+        need_object(j, ptr);
+        NodeInfo info;
+        if (const Json* ch = array_member(j, "children", ptr))
+            for (size_t k = 0; k < ch->size(); ++k)
+                info.children.push_back(to_index((*ch)[k], at(at(ptr, "children"), k), n, "nodes"));
+        info.mesh = index_member(j, "mesh", ptr, meshes, "meshes");
+        info.camera = index_member(j, "camera", ptr, cameras, "cameras");
+        info.local = local_matrix(j, ptr);
+        if (info.mesh) info.instances = gpu_instances(j, ptr, d);
+        out.push_back(std::move(info));
+    }
+    return out;
+}
+
+void check_cycles(const std::vector<uint32_t>& parent) {
+    // Climb from every node; meeting a node of this same climb is a cycle.
+    std::vector<uint32_t> climb(parent.size(), kNone);
+    for (uint32_t i = 0; i < parent.size(); ++i) {
+        uint32_t v = i;
+        while (v != kNone && climb[v] == kNone) {
+            climb[v] = i;
+            v = parent[v];
+        }
+        if (v != kNone && climb[v] == i) fail(at("/nodes", v), "node is its own ancestor (a cycle in the node hierarchy)");
+    }
+}
+
+// Each node's parent (kNone for roots); two parents or a cycle is an error.
+std::vector<uint32_t> parents_of(const std::vector<NodeInfo>& nodes) {
+    std::vector<uint32_t> parent(nodes.size(), kNone);
+    for (uint32_t p = 0; p < nodes.size(); ++p)
+        for (uint32_t c : nodes[p].children) {
+            if (parent[c] != kNone)
+                fail(at("/nodes", c), "node has two parents (/nodes/" + std::to_string(parent[c]) + " and /nodes/" +
+                                          std::to_string(p) + ")");
+            parent[c] = p;
+        }
+    check_cycles(parent);
+    return parent;
+}
+
+// --------------------------------------------------------------- scene --
+
+std::vector<uint32_t> scene_nodes(const Json& scene, const std::string& ptr, const std::vector<uint32_t>& parent) {
+    // Roots only, each once.
+    need_object(scene, ptr);
+    std::vector<uint32_t> roots;
+    std::vector<bool> seen(parent.size(), false);
+    const Json* list = array_member(scene, "nodes", ptr);
+    for (size_t k = 0; list && k < list->size(); ++k) {
+        const std::string kp = at(at(ptr, "nodes"), k);
+        const uint32_t n = to_index((*list)[k], kp, parent.size(), "nodes");
+        if (parent[n] != kNone)
+            fail(kp, "node /nodes/" + std::to_string(n) + " is not a root (its parent is /nodes/" +
+                         std::to_string(parent[n]) + ")");
+        if (seen[n]) fail(kp, "node /nodes/" + std::to_string(n) + " is listed twice");
+        seen[n] = true;
+        roots.push_back(n);
+    }
+    return roots;
+}
+
+// The default scene's roots, else scene 0's, else every root node. Every
+// scene is checked, used or not.
+std::vector<uint32_t> scene_roots(const Json& root, const std::vector<uint32_t>& parent) {
+    const Json* scenes = array_member(root, "scenes", "");
+    const size_t count = scenes ? scenes->size() : 0;
+    std::optional<uint32_t> pick = index_member(root, "scene", "", count, "scenes");
+    if (!pick && count > 0) pick = 0;
+    std::vector<uint32_t> roots;
+    for (size_t s = 0; s < count; ++s) {
+        std::vector<uint32_t> r = scene_nodes((*scenes)[s], at("/scenes", s), parent);
+        if (s == pick) roots = std::move(r);
+    }
+    if (!pick)
+        for (uint32_t n = 0; n < parent.size(); ++n)
+            if (parent[n] == kNone) roots.push_back(n);
+    return roots;
+}
+
+struct Placed {
+    uint32_t node;
+    dmat4 world;
+};
+
+bool finite(const dmat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+// Depth-first, iteratively: roots in order, children in listed order.
+std::vector<Placed> walk(const std::vector<NodeInfo>& nodes, const std::vector<uint32_t>& roots) {
+    std::vector<Placed> out, stack;
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, dmat4(1.0)});
+    while (!stack.empty()) {
+        const Placed top = stack.back();
+        stack.pop_back();
+        const dmat4 world = top.world * nodes[top.node].local;
+        if (!finite(world)) fail(at("/nodes", top.node), "world transform is not finite");
+        out.push_back({top.node, world});
+        const std::vector<uint32_t>& ch = nodes[top.node].children;
+        for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back({*it, world});
+    }
+    return out;
+}
+
+// ------------------------------------------------------------ placement --
+
+// Welds points equal as numbers (-0.0 == +0.0), numbering them in order of
+// first appearance: an open-addressing hash table over `points`.
+class Welder {
+public:
+    explicit Welder(size_t expected) : slots_(std::bit_ceil(2 * expected + 2), kNone) {}
+
+    uint32_t add(glm::dvec3 p) {
+        p += glm::dvec3(0.0);  // -0.0 + 0.0 == +0.0: one bit pattern per number
+        const size_t mask = slots_.size() - 1;
+        for (size_t i = hash(p) & mask;; i = (i + 1) & mask) {
+            if (slots_[i] == kNone) {
+                slots_[i] = uint32_t(points.size());
+                points.push_back(p);
+                return slots_[i];
+            }
+            if (points[slots_[i]] == p) return slots_[i];
+        }
+    }
+
+    std::vector<glm::dvec3> points;
+
+private:
+    static size_t hash(const glm::dvec3& p) {
+        uint64_t h = 0x9E3779B97F4A7C15ull;
+        for (int k = 0; k < 3; ++k) h = (h ^ std::bit_cast<uint64_t>(p[k])) * 0xBF58476D1CE4E5B9ull, h ^= h >> 31;
+        return size_t(h);
+    }
+    std::vector<uint32_t> slots_;
+};
+
+bool degenerate(const std::vector<glm::dvec3>& p, uint32_t a, uint32_t b, uint32_t c) {
+    if (a == b || b == c || a == c) return true;
+    const glm::dvec3 n = glm::cross(p[b] - p[a], p[c] - p[a]);
+    return n.x == 0.0 && n.y == 0.0 && n.z == 0.0;
+}
+
+// An instance's welded vertices and its kept triangles and segments.
+struct Welded {
+    std::vector<glm::dvec3> points;
+    std::vector<uint32_t> triangles, segments;
+};
+
+Welded weld(const std::vector<Geometry>& geo, const dmat4& world, uint32_t node) {
+    size_t total = 0;
+    for (const Geometry& g : geo) total += g.positions.size();
+    Welder w(total);
+    Welded out;
+    for (const Geometry& g : geo) {
+        // World positions, welded; then this primitive's triangles and segments.
+        std::vector<uint32_t> id(g.positions.size());
+        for (size_t i = 0; i < id.size(); ++i) {
+            const glm::dvec3 p(world * glm::dvec4(g.positions[i], 1.0));
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                fail(at("/accessors", g.position_accessor), "vertex " + std::to_string(i) +
+                         " is not finite in world space (node /nodes/" + std::to_string(node) + ")");
+            id[i] = w.add(p);
+        }
+        for (size_t t = 0; t < g.triangles.size(); t += 3) {
+            const uint32_t a = id[g.triangles[t]], b = id[g.triangles[t + 1]], c = id[g.triangles[t + 2]];
+            if (!degenerate(w.points, a, b, c)) out.triangles.insert(out.triangles.end(), {a, b, c});
+        }
+        for (size_t s = 0; s < g.segments.size(); s += 2)
+            if (id[g.segments[s]] != id[g.segments[s + 1]])
+                out.segments.insert(out.segments.end(), {id[g.segments[s]], id[g.segments[s + 1]]});
+    }
+    out.points = std::move(w.points);
+    return out;
+}
+
+// Appends an instance, keeping only the vertices its triangles and
+// segments use (in their welded order).
+void append_instance(Scene& scene, const Welded& w, uint32_t node, uint32_t mesh) {
+    std::vector<bool> used(w.points.size(), false);
+    for (uint32_t v : w.triangles) used[v] = true;
+    for (uint32_t v : w.segments) used[v] = true;
+    const size_t vertices = size_t(std::count(used.begin(), used.end(), true));
+    if (scene.positions.size() + vertices > gltf::kMaxCount ||
+        scene.triangles.size() + w.triangles.size() / 3 > gltf::kMaxCount ||
+        scene.lines.size() + w.segments.size() / 2 > gltf::kMaxCount)
+        fail("", "scene too large (more than 2^28 vertices, triangles or lines once placed)");
+    Instance inst{node, mesh, uint32_t(scene.positions.size()), uint32_t(vertices),
+                  uint32_t(scene.triangles.size()), uint32_t(w.triangles.size() / 3)};
+    std::vector<uint32_t> remap(w.points.size(), kNone);
+    for (size_t i = 0; i < used.size(); ++i)
+        if (used[i]) {
+            remap[i] = uint32_t(scene.positions.size());
+            scene.positions.push_back(w.points[i]);
+        }
+    const uint32_t id = uint32_t(scene.instances.size());
+    const std::vector<uint32_t>& t = w.triangles;
+    const std::vector<uint32_t>& s = w.segments;
+    for (size_t k = 0; k < t.size(); k += 3) scene.triangles.push_back({{remap[t[k]], remap[t[k + 1]], remap[t[k + 2]]}, id});
+    for (size_t k = 0; k < s.size(); k += 2) scene.lines.push_back({{remap[s[k]], remap[s[k + 1]]}, id});
+    scene.instances.push_back(inst);
+}
+
+SceneCamera place_camera(const CameraInfo& c, const Placed& p, uint32_t camera) {
+    // Eye at the node's origin, looking down its -Z with +Y up (conv. §3).
+    // glTF only says yfov SHOULD be < pi; a camera we draw with must.
+    if (!c.ortho && c.yfov >= std::numbers::pi)
+        fail(at(at(at("/cameras", camera), "perspective"), "yfov"), "must be less than pi to draw with");
+    SceneCamera out;
+    out.node = p.node;
+    out.camera = camera;
+    out.eye = glm::dvec3(p.world[3]);
+    out.forward = -glm::dvec3(p.world[2]);
+    out.up = glm::dvec3(p.world[1]);
+    out.orthographic = c.ortho;
+    out.yfov_rad = c.ortho ? 0.0 : c.yfov;
+    out.ymag = c.ortho ? c.ymag : 0.0;
+    out.aspect_ratio = c.aspect;
+    out.znear = c.znear;
+    return out;
+}
+
+struct Model {
+    std::vector<std::vector<Geometry>> meshes;  // decoded, local space
+    std::vector<CameraInfo> cameras;
+    std::vector<NodeInfo> nodes;
+};
+
+// Every placed node's camera and mesh instances, in walk order.
+void build(Scene& scene, const Model& m, const std::vector<Placed>& order) {
+    for (const Placed& p : order) {
+        const NodeInfo& n = m.nodes[p.node];
+        if (n.camera) scene.cameras.push_back(place_camera(m.cameras[*n.camera], p, *n.camera));
+        if (!n.mesh) continue;
+        const std::vector<Geometry>& geo = m.meshes[*n.mesh];
+        if (n.instances.empty()) append_instance(scene, weld(geo, p.world, p.node), p.node, *n.mesh);
+        for (const dmat4& inst : n.instances) append_instance(scene, weld(geo, p.world * inst, p.node), p.node, *n.mesh);
+    }
+}
+
+Scene load(const std::string& path) {
+    const std::vector<uint8_t> bytes = read_file(path);                   // the whole file
+    const bool glb_name = std::filesystem::path(path).extension() == ".glb";
+    const gltf::Container file = gltf::split_container(bytes, glb_name);  // GLB chunks, or all JSON
+    const Json root = parse_json(file.json);                              // the document
+    check_asset(root);                                                    // glTF 2.x
+    check_required_extensions(root);                                      // nothing we cannot decode
+    const gltf::Data data = gltf::read_data(root, std::filesystem::path(path).parent_path().string(), file);
+    const auto prims = read_meshes(root, data);                           // checked references
+    Scene scene;
+    Model m;
+    for (uint32_t i = 0; i < prims.size(); ++i)                           // every mesh, used or not
+        m.meshes.push_back(decode_mesh(data, prims[i], i, scene.notes));
+    m.cameras = read_cameras(root);
+    m.nodes = read_nodes(root, data, m.meshes.size(), m.cameras.size());
+    const std::vector<uint32_t> roots = scene_roots(root, parents_of(m.nodes));
+    build(scene, m, walk(m.nodes, roots));                                // placed, welded
+    for (std::string& note : scene.notes) note = path + ": " + note;
+    return scene;
+}
+
+}  // namespace
+
+Scene load_gltf(const std::string& path) {
+    // Every problem becomes one lw::Error "<path>: <pointer>: <problem>".
+    try {
+        return load(path);
+    } catch (const gltf::Problem& p) {
+        std::string what = path + ": " + p.what();
+        for (char& c : what)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';  // one printable line
+        throw Error(what);
+    } catch (const std::bad_alloc&) {
+        throw Error(path + ": out of memory");
+    }
+}
+
+}  // namespace lw
