@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "parallel.hpp"
 #include "stages.hpp"
 
 namespace lw {
@@ -38,7 +39,14 @@ struct SharedVerdict {
 };
 
 // Edge AB between half-planes ABC and ABD: fold and contour tests.
-SharedVerdict classify_shared(dvec3 A, dvec3 B, dvec3 Cv, dvec3 Dv, const Camera& cam, double crease_rad) {
+// The direction (cos, sin) of pi - crease: folds beyond the crease angle
+// have their phi on the near side of it.
+dvec2 crease_direction(double crease_deg) {
+    const double limit = M_PI - crease_deg * (M_PI / 180.0);
+    return {std::cos(limit), std::sin(limit)};
+}
+
+SharedVerdict classify_shared(dvec3 A, dvec3 B, dvec3 Cv, dvec3 Dv, const Camera& cam, dvec2 crease_dir) {
     // Contour: C and D strictly on one side of the plane through the eye and
     // AB (orthographic: the plane through AB containing t^).
     const dvec3 eye = cam.frame.C;
@@ -49,14 +57,16 @@ SharedVerdict classify_shared(dvec3 A, dvec3 B, dvec3 Cv, dvec3 Dv, const Camera
     const double mlen = glm::length(m);
     const bool edge_on = std::abs(sc) <= 1e-9 * mlen * glm::length(Cv - A) ||
                          std::abs(sd) <= 1e-9 * mlen * glm::length(Dv - A);
-    // Fold: pi minus the angle between the half-planes at AB.
+    if (contour) return {EdgeKind::silhouette, true};
+    // Fold: pi minus the angle phi between the half-planes at AB; a crease
+    // when fold > crease, i.e. phi < pi - crease: the direction (cos phi,
+    // sin phi) lies clockwise of (cos(pi - crease), sin(pi - crease)).
     const dvec3 ab = glm::normalize(B - A);
     const dvec3 pc = (Cv - A) - ab * glm::dot(Cv - A, ab);
     const dvec3 pd = (Dv - A) - ab * glm::dot(Dv - A, ab);
-    const double phi = std::atan2(glm::length(glm::cross(pc, pd)), glm::dot(pc, pd));
-    const double fold = M_PI - phi;
-    const EdgeKind kind = contour ? EdgeKind::silhouette : fold > crease_rad ? EdgeKind::crease : EdgeKind::wire;
-    return {kind, contour || edge_on};
+    const double x = glm::dot(pc, pd), y = glm::length(glm::cross(pc, pd));  // phi = atan2(y, x)
+    const bool crease = crease_dir.x * y - crease_dir.y * x < 0.0;
+    return {crease ? EdgeKind::crease : EdgeKind::wire, edge_on};
 }
 
 // Vertex of triangle T farthest from the line AB.
@@ -72,58 +82,84 @@ uint32_t farthest_from_line(const Scene& scene, const Triangle& T, dvec3 A, dvec
     return best;
 }
 
-}  // namespace
-
-EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bool all_edges) {
-    const double crease_rad = crease_deg * (M_PI / 180.0);
-    // Every triangle side as (min vertex, max vertex) -> triangle, sorted.
+// Every triangle side grouped by its (min, max) vertex pair, pairs in
+// ascending order, each pair's triangles in ascending order: a counting sort
+// on the smaller vertex, then a small sort within each vertex's bucket.
+void group_sides(const Scene& scene, EdgeSet& out) {
+    const size_t nv = scene.positions.size(), nt = scene.triangles.size();
+    std::vector<uint32_t> start(nv + 1, 0);
+    for (const Triangle& T : scene.triangles)
+        for (int k = 0; k < 3; ++k) ++start[std::min(T.v[k], T.v[(k + 1) % 3]) + 1];
+    for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
     struct Side {
-        uint64_t key;
-        uint32_t tri;
+        uint32_t other, tri;
     };
-    std::vector<Side> sides;
-    sides.reserve(scene.triangles.size() * 3);
-    for (uint32_t t = 0; t < scene.triangles.size(); ++t) {
+    std::vector<Side> sides(3 * nt);
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t t = 0; t < nt; ++t) {
         const Triangle& T = scene.triangles[t];
         for (int k = 0; k < 3; ++k) {
             const uint32_t a = std::min(T.v[k], T.v[(k + 1) % 3]), b = std::max(T.v[k], T.v[(k + 1) % 3]);
-            sides.push_back({(uint64_t(a) << 32) | b, t});
+            sides[fill[a]++] = {b, t};
         }
     }
-    std::sort(sides.begin(), sides.end(),
-              [](const Side& x, const Side& y) { return x.key != y.key ? x.key < y.key : x.tri < y.tri; });
+    out.edges.reserve(3 * nt / 2 + 16);
+    out.incident.reserve(3 * nt);
+    for (uint32_t a = 0; a < nv; ++a) {
+        Side* lo = sides.data() + start[a];
+        Side* hi = sides.data() + start[a + 1];
+        // Triangles were filled in order, so a stable sort on the other vertex keeps them ascending.
+        std::stable_sort(lo, hi, [](const Side& x, const Side& y) { return x.other < y.other; });
+        for (Side* g = lo; g < hi;) {
+            Side* h = g;
+            while (h < hi && h->other == g->other) ++h;
+            Edge e;
+            e.a = a;
+            e.b = g->other;
+            e.first_incident = uint32_t(out.incident.size());
+            e.incident_count = uint32_t(h - g);
+            for (Side* i = g; i < h; ++i) out.incident.push_back(i->tri);
+            out.edges.push_back(e);
+            g = h;
+        }
+    }
+}
 
+}  // namespace
+
+EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bool all_edges, int threads) {
+    const dvec2 crease_dir = crease_direction(crease_deg);
     EdgeSet out;
+    group_sides(scene, out);
+
+    // Kind and outline of every edge from its triangles, in parallel.
+    parallel_chunks(out.edges.size(), threads, 1 << 14, [&](int, size_t, size_t lo, size_t hi) {
+        for (size_t i = lo; i < hi; ++i) {
+            Edge& e = out.edges[i];
+            const uint32_t* inc = out.incident.data() + e.first_incident;
+            if (e.incident_count == 1) {  // boundary, unless paired below
+                e.kind = EdgeKind::boundary;
+                e.outline = true;
+            } else if (e.incident_count == 2) {
+                const uint32_t c = third_vertex(scene.triangles[inc[0]], e.a, e.b);
+                const uint32_t d = third_vertex(scene.triangles[inc[1]], e.a, e.b);
+                const SharedVerdict v = classify_shared(scene.positions[e.a], scene.positions[e.b],
+                                                        scene.positions[c], scene.positions[d], cam, crease_dir);
+                e.kind = v.kind;
+                e.outline = v.outline;
+            } else {
+                e.kind = EdgeKind::nonmanifold;
+                e.outline = true;
+            }
+        }
+    });
     std::vector<BoundaryEdge> boundary;
     std::vector<uint32_t> boundary_edge;  // edge index of each boundary entry
-    for (size_t lo = 0; lo < sides.size();) {
-        size_t hi = lo;
-        while (hi < sides.size() && sides[hi].key == sides[lo].key) ++hi;
-        Edge e;
-        e.a = uint32_t(sides[lo].key >> 32);
-        e.b = uint32_t(sides[lo].key);
-        e.first_incident = uint32_t(out.incident.size());
-        e.incident_count = uint32_t(hi - lo);
-        for (size_t i = lo; i < hi; ++i) out.incident.push_back(sides[i].tri);
-        const dvec3 A = scene.positions[e.a], B = scene.positions[e.b];
-        if (hi - lo == 1) {  // boundary, unless paired below
-            e.kind = EdgeKind::boundary;
-            e.outline = true;
-            boundary.push_back({e.a, e.b, sides[lo].tri});
-            boundary_edge.push_back(uint32_t(out.edges.size()));
-        } else if (hi - lo == 2) {
-            const uint32_t c = third_vertex(scene.triangles[sides[lo].tri], e.a, e.b);
-            const uint32_t d = third_vertex(scene.triangles[sides[lo + 1].tri], e.a, e.b);
-            const SharedVerdict v = classify_shared(A, B, scene.positions[c], scene.positions[d], cam, crease_rad);
-            e.kind = v.kind;
-            e.outline = v.outline;
-        } else {
-            e.kind = EdgeKind::nonmanifold;
-            e.outline = true;
+    for (uint32_t i = 0; i < out.edges.size(); ++i)
+        if (out.edges[i].incident_count == 1) {
+            boundary.push_back({out.edges[i].a, out.edges[i].b, out.incident[out.edges[i].first_incident]});
+            boundary_edge.push_back(i);
         }
-        out.edges.push_back(e);
-        lo = hi;
-    }
 
     // T-junction and crack edges take the kind a shared edge would (conv. 4).
     const std::vector<uint32_t> partner = tjunction_partners(scene, boundary);
@@ -135,7 +171,7 @@ EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bo
         const Triangle& T = scene.triangles[partner[i]];
         const uint32_t c = third_vertex(scene.triangles[boundary[i].tri], e.a, e.b);
         const uint32_t d = farthest_from_line(scene, T, A, B);
-        const SharedVerdict v = classify_shared(A, B, scene.positions[c], scene.positions[d], cam, crease_rad);
+        const SharedVerdict v = classify_shared(A, B, scene.positions[c], scene.positions[d], cam, crease_dir);
         e.kind = v.kind;
         e.outline = v.outline;
         extra_incident[boundary_edge[i]] = partner[i];

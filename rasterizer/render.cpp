@@ -93,7 +93,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         st.seconds_clip = since(t0);
         return d;
     }
-    const EdgeSet edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges);  // stage 3: edges
+    const EdgeSet edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges, opt.threads);  // stage 3: edges
     st.seconds_edges = since(t0);
 
     t0 = Clock::now();
@@ -110,7 +110,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
 
     t0 = Clock::now();
     const Outlines outlines = index_outlines(std::move(outline_segs), cam, opt.brute);
-    const Occluders occ = build_occluders(scene, cam, diagonal, opt.brute);
+    const Occluders occ = build_occluders(scene, cam, diagonal, opt.brute, opt.threads);
     st.seconds_index = since(t0);
 
     // Stages 5-7 edge by edge, in chunks; chunk results joined in edge order.
@@ -119,7 +119,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     std::vector<SplitScratch> scratch(static_cast<size_t>(workers));
     for (SplitScratch& s : scratch) {
         s.seen_outlines.reset(outlines.segs.size());
-        s.seen_tris.reset(occ.tris.size());
+        s.seen_tris.reset(occ.items.size());
     }
     constexpr size_t kChunk = 256;
     std::vector<std::vector<Polyline>> chunk_lines((drawn.size() + kChunk - 1) / kChunk);

@@ -102,11 +102,14 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
     // Points where the edge pierces a triangle in 3-D.
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
-    for_occluders_along(occ, P1, P2, scratch.seen_tris, [&](uint32_t t, dvec3 n) {
-        if (std::find(inc, inc + edge.incident_count, t) != inc + edge.incident_count) return;
-        const Triangle& T = scene.triangles[t];
-        const RayHit h = ray_triangle_within(e.A, e.B - e.A, scene.positions[T.v[0]], scene.positions[T.v[1]],
-                                             scene.positions[T.v[2]], n, 0.0, 1.0);
+    const float s_lo = std::nextafter(float(std::min(e.sA, e.sB)), -HUGE_VALF);  // rounded outwards
+    const float s_hi = std::nextafter(float(std::max(e.sA, e.sB)), HUGE_VALF);
+    for_occluders_along(occ, P1, P2, scratch.seen_tris, [&](const OccItem& it) {
+        if (it.s_hi < s_lo || it.s_lo > s_hi) return;  // no common depth: cannot meet
+        if (std::find(inc, inc + edge.incident_count, it.tri) != inc + edge.incident_count) return;
+        const Triangle& T = scene.triangles[it.tri];
+        const RayHit h = ray_triangle_within(e.A, e.B - e.A, it.Q1, scene.positions[T.v[1]],
+                                             scene.positions[T.v[2]], it.n, 0.0, 1.0);
         if (!h.hit) return;
         const double lam = h.lambda;
         // 3-D parameter to 2-D: tau = t sB / ((1 - t) sA + t sB).

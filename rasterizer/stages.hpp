@@ -27,7 +27,7 @@ struct EdgeSet {
 };
 
 // Classifies every edge of the scene as conv. 4 says.
-EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bool all_edges);
+EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bool all_edges, int threads = 1);
 
 // Stage 4 (clip.cpp): an edge clipped in 3-D at s >= s_min and its image,
 // clipped to the image rectangle.
@@ -85,36 +85,40 @@ namespace lw {
 
 // Stage 6 (visibility.cpp): every triangle that may hide something, indexed
 // by the image cells its projection covers.
+struct OccItem {
+    dvec3 Q1{0.0};            // its first vertex
+    dvec3 n{0.0};             // n = v2 x v3 (problem 4)
+    float s_lo = 0, s_hi = 0; // its range of view distance s, rounded outwards
+    uint32_t tri = 0;         // index into Scene::triangles
+};
 struct Occluders {
     const Scene* scene = nullptr;
     Camera cam;
     double near_touch = 0;          // 1e-5 of the scene diagonal (conv. 5)
     bool brute = false;             // test every triangle
     ImageGrid grid;
-    CellLists cells;                // items are indices into `tris`
-    std::vector<uint32_t> tris;     // triangles that project into the image
-    std::vector<dvec3> normals;     // n of problem 4 for each of `tris`
-    std::vector<uint32_t> global;   // triangles reaching s <= 0: always tested
-    std::vector<dvec3> global_normals;
+    CellLists cells;                // indices into `items`
+    std::vector<OccItem> items;     // triangles that project into the image
+    std::vector<OccItem> global;    // triangles reaching s <= 0: always tested
 };
-Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute);
+Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute, int threads);
 
 // Is point P (on a drawn edge, at image pixel `px`) hidden? `incident` are
 // the edge's own triangles, which never hide it. Counts one ray.
 bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident);
 
-// Calls f(triangle, n) once for every occluder whose image may meet p-q.
+// Calls f(item) once for every occluder whose image may meet p-q.
 template <class F>
 void for_occluders_along(const Occluders& occ, dvec2 p, dvec2 q, SeenStamps& seen, F&& f) {
-    for (size_t i = 0; i < occ.global.size(); ++i) f(occ.global[i], occ.global_normals[i]);
+    for (const OccItem& it : occ.global) f(it);
     if (occ.brute) {
-        for (size_t i = 0; i < occ.tris.size(); ++i) f(occ.tris[i], occ.normals[i]);
+        for (const OccItem& it : occ.items) f(it);
         return;
     }
     seen.next_query();
     occ.grid.for_segment(p, q, [&](size_t c) {
         for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it)
-            if (seen.first_visit(*it)) f(occ.tris[*it], occ.normals[*it]);
+            if (seen.first_visit(*it)) f(occ.items[*it]);
     });
 }
 

@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "parallel.hpp"
 #include "stages.hpp"
 
 namespace lw {
@@ -55,53 +56,74 @@ double cell_size_for(const Camera& cam, size_t n) {
 
 }  // namespace
 
-Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute) {
+Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute, int threads) {
     Occluders occ;
     occ.scene = &scene;
     occ.cam = cam;
     occ.near_touch = 1e-5 * diagonal;
     occ.brute = brute;
     const double s_eps = 1e-9 * std::max(diagonal, 1e-300);
+    // Every vertex's view distance s and pixel, once.
+    const size_t nv = scene.positions.size(), nt = scene.triangles.size();
+    std::vector<double> s(nv);
+    std::vector<dvec2> px(nv);
+    parallel_chunks(nv, threads, 1 << 15, [&](int, size_t, size_t lo, size_t hi) {
+        for (size_t v = lo; v < hi; ++v) {
+            s[v] = view_distance(cam.frame, scene.positions[v]);
+            px[v] = s[v] > s_eps || cam.orthographic ? to_pixel(cam, scene.positions[v]) : dvec2(0.0);
+        }
+    });
+    // Each triangle that may hide something, with its image's bounding box.
+    constexpr size_t kChunk = 1 << 15;
+    const size_t chunks = (nt + kChunk - 1) / kChunk;
+    std::vector<std::vector<OccItem>> items(chunks), global(chunks);
+    std::vector<std::vector<dvec2>> box_lo(chunks), box_hi(chunks);
+    parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
+        for (size_t t = lo; t < hi; ++t) {
+            const Triangle& T = scene.triangles[t];
+            const double s0 = s[T.v[0]], s1 = s[T.v[1]], s2 = s[T.v[2]];
+            if (s0 <= 0 && s1 <= 0 && s2 <= 0) continue;  // wholly behind: hides nothing
+            const dvec3 Q1 = scene.positions[T.v[0]];
+            const OccItem item{Q1, triangle_normal(Q1, scene.positions[T.v[1]], scene.positions[T.v[2]]),
+                               std::nextafter(float(std::min({s0, s1, s2})), -HUGE_VALF),
+                               std::nextafter(float(std::max({s0, s1, s2})), HUGE_VALF), uint32_t(t)};
+            if (!cam.orthographic && (s0 <= s_eps || s1 <= s_eps || s2 <= s_eps)) {
+                global[c].push_back(item);  // its image is unbounded
+                continue;
+            }
+            const dvec2 a = glm::min(px[T.v[0]], glm::min(px[T.v[1]], px[T.v[2]]));
+            const dvec2 b = glm::max(px[T.v[0]], glm::max(px[T.v[1]], px[T.v[2]]));
+            if (b.x < 0 || b.y < 0 || a.x > cam.width || a.y > cam.height) continue;  // off the image
+            items[c].push_back(item);
+            box_lo[c].push_back(a);
+            box_hi[c].push_back(b);
+        }
+    });
     std::vector<dvec2> lo, hi;
-    for (uint32_t t = 0; t < scene.triangles.size(); ++t) {
-        const Triangle& T = scene.triangles[t];
-        double s[3];
-        for (int k = 0; k < 3; ++k) s[k] = view_distance(cam.frame, scene.positions[T.v[k]]);
-        if (s[0] <= 0 && s[1] <= 0 && s[2] <= 0) continue;  // wholly behind: hides nothing
-        if (!cam.orthographic && (s[0] <= s_eps || s[1] <= s_eps || s[2] <= s_eps)) {
-            occ.global.push_back(t);  // its image is unbounded
-            occ.global_normals.push_back(
-                triangle_normal(scene.positions[T.v[0]], scene.positions[T.v[1]], scene.positions[T.v[2]]));
-            continue;
-        }
-        dvec2 a = to_pixel(cam, scene.positions[T.v[0]]), b = a;
-        for (int k = 1; k < 3; ++k) {
-            const dvec2 p = to_pixel(cam, scene.positions[T.v[k]]);
-            a = glm::min(a, p);
-            b = glm::max(b, p);
-        }
-        if (b.x < 0 || b.y < 0 || a.x > cam.width || a.y > cam.height) continue;  // off the image
-        occ.tris.push_back(t);
-        occ.normals.push_back(triangle_normal(scene.positions[T.v[0]], scene.positions[T.v[1]], scene.positions[T.v[2]]));
-        lo.push_back(a);
-        hi.push_back(b);
+    for (size_t c = 0; c < chunks; ++c) {
+        occ.items.insert(occ.items.end(), items[c].begin(), items[c].end());
+        occ.global.insert(occ.global.end(), global[c].begin(), global[c].end());
+        lo.insert(lo.end(), box_lo[c].begin(), box_lo[c].end());
+        hi.insert(hi.end(), box_hi[c].begin(), box_hi[c].end());
     }
     if (brute) return occ;
-    occ.grid = ImageGrid(cam.width, cam.height, cell_size_for(cam, occ.tris.size()));
-    occ.cells.build(occ.grid.cells(), occ.tris.size(),
+    occ.grid = ImageGrid(cam.width, cam.height, cell_size_for(cam, occ.items.size()));
+    occ.cells.build(occ.grid.cells(), occ.items.size(),
                     [&](size_t i, auto emit) { occ.grid.for_box(lo[i], hi[i], emit); });
     return occ;
 }
 
 namespace {
 
-// Does triangle t (normal n) meet the open segment R -> R + d, away from P? (conv. 5)
-bool hides(const Occluders& occ, uint32_t t, dvec3 n, dvec3 R, dvec3 d) {
+// Does the occluder meet the open segment R -> R + d (P = R + d at view
+// distance sP), away from P? (conv. 5)
+bool hides(const Occluders& occ, const OccItem& it, dvec3 R, dvec3 d, double sP) {
+    if (it.s_lo >= sP) return false;  // wholly beyond P: cannot be met before it
     const Scene& sc = *occ.scene;
-    const Triangle& T = sc.triangles[t];
+    const Triangle& T = sc.triangles[it.tri];
     constexpr double kEnd = 1e-9;  // met within a relative 1e-9 of either end: no
-    const RayHit h = ray_triangle_within(R, d, sc.positions[T.v[0]], sc.positions[T.v[1]], sc.positions[T.v[2]], n,
-                                         kEnd, 1.0 - kEnd);
+    const RayHit h = ray_triangle_within(R, d, it.Q1, sc.positions[T.v[1]], sc.positions[T.v[2]], it.n, kEnd,
+                                         1.0 - kEnd);
     return h.hit && (1.0 - h.lambda) * glm::length(d) > occ.near_touch;  // met at P itself: no
 }
 
@@ -110,22 +132,23 @@ bool hides(const Occluders& occ, uint32_t t, dvec3 n, dvec3 R, dvec3 d) {
 bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident) {
     const Frame& f = occ.cam.frame;
     // The segment from the eye to P (orthographic: from P's foot on s = 0).
-    const dvec3 R = occ.cam.orthographic ? P - view_distance(f, P) * f.t_hat : f.C;
+    const double sP = view_distance(f, P);
+    const dvec3 R = occ.cam.orthographic ? P - sP * f.t_hat : f.C;
     const dvec3 d = P - R;
-    auto test = [&](uint32_t t, dvec3 n) {
-        if (std::find(incident, incident + n_incident, t) != incident + n_incident) return false;
-        return hides(occ, t, n, R, d);
+    auto test = [&](const OccItem& it) {
+        if (std::find(incident, incident + n_incident, it.tri) != incident + n_incident) return false;
+        return hides(occ, it, R, d, sP);
     };
-    for (size_t i = 0; i < occ.global.size(); ++i)
-        if (test(occ.global[i], occ.global_normals[i])) return true;
+    for (const OccItem& it : occ.global)
+        if (test(it)) return true;
     if (occ.brute) {
-        for (size_t i = 0; i < occ.tris.size(); ++i)
-            if (test(occ.tris[i], occ.normals[i])) return true;
+        for (const OccItem& it : occ.items)
+            if (test(it)) return true;
         return false;
     }
     const size_t c = occ.grid.cell_of(px);
     for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it)
-        if (test(occ.tris[*it], occ.normals[*it])) return true;  // any hit: stop at the first
+        if (test(occ.items[*it])) return true;  // any hit: stop at the first
     return false;
 }
 
