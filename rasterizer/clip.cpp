@@ -55,10 +55,15 @@ bool clip_edge(const Scene& scene, const Camera& cam, const Edge& edge, uint32_t
     return clip_to_rect(out.pa, out.pb, dvec2(-pad), dvec2(cam.width + pad, cam.height + pad), out.tau0, out.tau1);
 }
 
-dvec3 point_at(const Camera& cam, const ClippedEdge& e, double tau) {
-    // Perspective maps tau on pa->pb to t = tau sA / ((1 - tau) sB + tau sA) on A->B.
-    const double t = cam.orthographic ? tau : tau * e.sA / ((1.0 - tau) * e.sB + tau * e.sA);
-    return e.A + (e.B - e.A) * t;
+namespace {
+// Perspective maps tau on pa->pb to t = tau sA / ((1 - tau) sB + tau sA) on A->B.
+double t_of(const Camera& cam, const ClippedEdge& e, double tau) {
+    return cam.orthographic ? tau : tau * e.sA / ((1.0 - tau) * e.sB + tau * e.sA);
 }
+}  // namespace
+
+dvec3 point_at(const Camera& cam, const ClippedEdge& e, double tau) { return e.A + (e.B - e.A) * t_of(cam, e, tau); }
+
+double depth_at(const Camera& cam, const ClippedEdge& e, double tau) { return e.sA + (e.sB - e.sA) * t_of(cam, e, tau); }
 
 }  // namespace lw

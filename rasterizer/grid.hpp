@@ -105,3 +105,75 @@ struct ImageGrid {
 };
 
 }  // namespace lw
+
+#include <glm/vec3.hpp>
+
+namespace lw {
+
+// A uniform grid of cubic cells over a box of world space.
+struct Grid3 {
+    glm::dvec3 lo{0.0};
+    double h = 1.0;  // cell side
+    int n[3] = {1, 1, 1};
+    CellLists cells;
+
+    Grid3() = default;
+    // About `cells_per_item` cells an item over the box [lo, hi].
+    Grid3(glm::dvec3 box_lo, glm::dvec3 box_hi, size_t items, double cells_per_item) : lo(box_lo) {
+        const glm::dvec3 ext = box_hi - box_lo;
+        const double longest = std::max({ext.x, ext.y, ext.z, 1e-300});
+        const double volume = std::max(ext.x, longest * 1e-3) * std::max(ext.y, longest * 1e-3) *
+                              std::max(ext.z, longest * 1e-3);
+        h = std::max(std::cbrt(volume / std::max(1.0, double(items) * cells_per_item)), longest / 1024.0);
+        for (int k = 0; k < 3; ++k) n[k] = std::clamp(int(std::ceil(ext[k] / h)), 1, 1024);
+    }
+    size_t cell_count() const { return size_t(n[0]) * n[1] * n[2]; }
+    int index(double x, int k) const { return std::clamp(int(std::floor((x - lo[k]) / h)), 0, n[k] - 1); }
+    size_t cell(int x, int y, int z) const { return (size_t(z) * n[1] + y) * n[0] + x; }
+
+    // Every cell the box [a, b] touches.
+    template <class F>
+    void for_box(glm::dvec3 a, glm::dvec3 b, F&& f) const {
+        const int x0 = index(a.x, 0), x1 = index(b.x, 0), y0 = index(a.y, 1), y1 = index(b.y, 1);
+        const int z0 = index(a.z, 2), z1 = index(b.z, 2);
+        for (int z = z0; z <= z1; ++z)
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) f(cell(x, y, z));
+    }
+
+    // Every cell the segment A-B passes through (a 3-D DDA walk; points
+    // outside the grid count as in its border cells, as for_box has them).
+    template <class F>
+    void for_segment(glm::dvec3 A, glm::dvec3 B, F&& f) const {
+        const glm::dvec3 d = B - A;
+        int i[3], step[3], last[3];
+        double t_max[3], t_delta[3];
+        for (int k = 0; k < 3; ++k) {
+            i[k] = index(A[k], k);
+            last[k] = index(B[k], k);
+            step[k] = last[k] > i[k] ? 1 : last[k] < i[k] ? -1 : 0;
+            if (step[k] == 0) {
+                t_max[k] = t_delta[k] = HUGE_VAL;
+                continue;
+            }
+            const double boundary = lo[k] + (i[k] + (step[k] > 0 ? 1 : 0)) * h;
+            t_max[k] = (boundary - A[k]) / d[k];
+            t_delta[k] = h / std::abs(d[k]);
+        }
+        for (;;) {
+            f(cell(i[0], i[1], i[2]));
+            if (i[0] == last[0] && i[1] == last[1] && i[2] == last[2]) return;
+            int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+            if (i[k] == last[k]) {  // rounding: that axis is done; take the next one that is not
+                t_max[k] = HUGE_VAL;
+                k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+                if (t_max[k] == HUGE_VAL) return;
+            }
+            i[k] += step[k];
+            t_max[k] += t_delta[k];
+        }
+    }
+};
+
+}  // namespace lw
+

@@ -35,6 +35,12 @@ void visible_runs(const EdgeSet& edges, const Camera& cam, const ClippedEdge& e,
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
     auto pixel = [&](double tau) { return e.pa + tau * (e.pb - e.pa); };
+    // A run shorter than the SVG's 0.001 px resolution is not drawn.
+    auto emit = [&](double t0, double t1, bool visible) {
+        if (!(visible || keep_hidden)) return;
+        const dvec2 a = pixel(t0), b = pixel(t1);
+        if (glm::length(b - a) >= 1e-3) out.push_back({{a, b}, visible, edge.kind, e.edge});
+    };
     size_t run_start = 0;
     bool run_visible = true;
     for (size_t i = 0; i + 1 < taus.size(); ++i) {
@@ -44,14 +50,12 @@ void visible_runs(const EdgeSet& edges, const Camera& cam, const ClippedEdge& e,
         ++stats.pieces;
         if (i == 0) run_visible = visible;
         if (visible != run_visible) {
-            if (run_visible || keep_hidden)
-                out.push_back({{pixel(taus[run_start]), pixel(taus[i])}, run_visible, edge.kind, e.edge});
+            emit(taus[run_start], taus[i], run_visible);
             run_start = i;
             run_visible = visible;
         }
     }
-    if (run_visible || keep_hidden)
-        out.push_back({{pixel(taus[run_start]), pixel(taus.back())}, run_visible, edge.kind, e.edge});
+    emit(taus[run_start], taus.back(), run_visible);
 }
 
 // Stage 5 seen alone: every piece as a polyline of its own.
@@ -119,7 +123,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     std::vector<SplitScratch> scratch(static_cast<size_t>(workers));
     for (SplitScratch& s : scratch) {
         s.seen_outlines.reset(outlines.segs.size());
-        s.seen_tris.reset(occ.items.size());
+        s.seen_tris.reset(occ.item_count());
     }
     constexpr size_t kChunk = 256;
     std::vector<std::vector<Polyline>> chunk_lines((drawn.size() + kChunk - 1) / kChunk);
@@ -140,6 +144,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         d.lines.insert(d.lines.end(), std::make_move_iterator(chunk_lines[c].begin()),
                        std::make_move_iterator(chunk_lines[c].end()));
         st.crossings += chunk_counts[c].crossings;
+        st.crossings_behind += chunk_counts[c].crossings_behind;
         st.pierces += chunk_counts[c].pierces;
         st.rays += chunk_stats[c].rays;
         st.pieces += chunk_stats[c].pieces;

@@ -84,9 +84,27 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
     // Crossings with the outlines near it (problem 3).
     std::vector<double>& betas = scratch.betas;
     betas.clear();
+    // A crossing where the outline lies behind the edge cannot change what
+    // hides the edge (the occluders it bounds start or end beyond the
+    // point): only crossings with the outline in front, or level, are kept.
     auto cross = [&](uint32_t i) {
-        if (outlines.segs[i].edge == e.edge) return;
+        const ClippedEdge& o = outlines.segs[i];
+        if (o.edge == e.edge) return;
+        const size_t first = betas.size();
         segment_crossings(P1, P2, outlines.p[i], outlines.q[i], betas);
+        size_t kept = first;
+        const dvec2 Q1 = outlines.p[i], dq = outlines.q[i] - Q1;
+        const double dq2 = glm::dot(dq, dq);
+        for (size_t k = first; k < betas.size(); ++k) {
+            const double tau_e = e.tau0 + betas[k] * span;
+            const dvec2 I = P1 + betas[k] * (P2 - P1);
+            const double a = dq2 > 0 ? std::clamp(glm::dot(I - Q1, dq) / dq2, 0.0, 1.0) : 0.0;
+            const double tau_o = o.tau0 + a * (o.tau1 - o.tau0);
+            const double s_e = depth_at(cam, e, tau_e), s_o = depth_at(cam, o, tau_o);
+            if (s_o <= s_e * (1.0 + 1e-7) + 1e-12) betas[kept++] = betas[k];
+        }
+        counts.crossings_behind += betas.size() - kept;
+        betas.resize(kept);
     };
     if (outlines.brute) {
         for (uint32_t i = 0; i < outlines.segs.size(); ++i) cross(i);
@@ -102,10 +120,12 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
     // Points where the edge pierces a triangle in 3-D.
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
+    const dvec2 box_lo = glm::min(P1, P2), box_hi = glm::max(P1, P2);
     const float s_lo = std::nextafter(float(std::min(e.sA, e.sB)), -HUGE_VALF);  // rounded outwards
     const float s_hi = std::nextafter(float(std::max(e.sA, e.sB)), HUGE_VALF);
-    for_occluders_along(occ, P1, P2, scratch.seen_tris, [&](const OccItem& it) {
+    for_occluders_along(occ, e.A, e.B, scratch.seen_tris, [&](const OccItem& it) {
         if (it.s_hi < s_lo || it.s_lo > s_hi) return;  // no common depth: cannot meet
+        if (it.box_misses(box_lo, box_hi)) return;      // no common image box: cannot meet
         if (std::find(inc, inc + edge.incident_count, it.tri) != inc + edge.incident_count) return;
         const Triangle& T = scene.triangles[it.tri];
         const RayHit h = ray_triangle_within(e.A, e.B - e.A, it.Q1, scene.positions[T.v[1]],

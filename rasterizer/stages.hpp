@@ -3,6 +3,7 @@
 // strings them together.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,8 @@ bool clip_edge(const Scene& scene, const Camera& cam, const Edge& edge, uint32_t
 // The 3-D point at 2-D parameter tau of pa->pb (perspective is projective:
 // tau is not the 3-D parameter).
 dvec3 point_at(const Camera& cam, const ClippedEdge& e, double tau);
+// The view distance s of that point.
+double depth_at(const Camera& cam, const ClippedEdge& e, double tau);
 
 // Stage 5 (split.cpp): problem 3 for two 2-D segments. Appends to `betas` the
 // parameters on P1->P2 in [0, 1] where Q1Q2 meets it: one crossing, a
@@ -90,6 +93,8 @@ struct OccItem {
     dvec3 n{0.0};             // n = v2 x v3 (problem 4)
     float s_lo = 0, s_hi = 0; // its range of view distance s, rounded outwards
     uint32_t tri = 0;         // index into Scene::triangles
+    float x_lo = -HUGE_VALF, y_lo = -HUGE_VALF, x_hi = HUGE_VALF, y_hi = HUGE_VALF;  // image box, rounded outwards
+    bool box_misses(dvec2 lo, dvec2 hi) const { return x_hi < lo.x || y_hi < lo.y || x_lo > hi.x || y_lo > hi.y; }
 };
 struct Occluders {
     const Scene* scene = nullptr;
@@ -100,6 +105,9 @@ struct Occluders {
     CellLists cells;                // indices into `items`
     std::vector<OccItem> items;     // triangles that project into the image
     std::vector<OccItem> global;    // triangles reaching s <= 0: always tested
+    Grid3 space;                    // world-space grid of items then global (index items.size() + g)
+    const OccItem& item(uint32_t i) const { return i < items.size() ? items[i] : global[i - items.size()]; }
+    size_t item_count() const { return items.size() + global.size(); }
 };
 Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute, int threads);
 
@@ -107,18 +115,18 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
 // the edge's own triangles, which never hide it. Counts one ray.
 bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident);
 
-// Calls f(item) once for every occluder whose image may meet p-q.
+// Calls f(item) once for every occluder that may meet the 3-D segment A-B.
 template <class F>
-void for_occluders_along(const Occluders& occ, dvec2 p, dvec2 q, SeenStamps& seen, F&& f) {
-    for (const OccItem& it : occ.global) f(it);
+void for_occluders_along(const Occluders& occ, dvec3 A, dvec3 B, SeenStamps& seen, F&& f) {
     if (occ.brute) {
+        for (const OccItem& it : occ.global) f(it);
         for (const OccItem& it : occ.items) f(it);
         return;
     }
     seen.next_query();
-    occ.grid.for_segment(p, q, [&](size_t c) {
-        for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it)
-            if (seen.first_visit(*it)) f(occ.items[*it]);
+    occ.space.for_segment(A, B, [&](size_t c) {
+        for (const uint32_t* it = occ.space.cells.begin(c); it != occ.space.cells.end(c); ++it)
+            if (seen.first_visit(*it)) f(occ.item(*it));
     });
 }
 
@@ -138,7 +146,7 @@ struct SplitScratch {
     std::vector<double> betas, taus;
 };
 struct SplitCounts {
-    size_t crossings = 0, pierces = 0;
+    size_t crossings = 0, crossings_behind = 0, pierces = 0;
 };
 
 // The sorted, distinct parameters tau (on pa->pb) where drawn edge e is cut,

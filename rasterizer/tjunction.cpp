@@ -36,42 +36,13 @@ double dist2_point_triangle(dvec3 p, dvec3 a, dvec3 b, dvec3 c) {
     return d2of(a + ab * (vb * denom) + ac * (vc * denom));
 }
 
-// A uniform 3-D grid over one instance's triangles.
-struct Grid3 {
-    dvec3 lo{0.0};
-    double h = 1;
-    int n[3] = {1, 1, 1};
-    CellLists cells;
-
-    void cell_range(dvec3 a, dvec3 b, int i0[3], int i1[3]) const {
-        for (int k = 0; k < 3; ++k) {
-            i0[k] = std::clamp(int(std::floor((a[k] - lo[k]) / h)), 0, n[k] - 1);
-            i1[k] = std::clamp(int(std::floor((b[k] - lo[k]) / h)), 0, n[k] - 1);
-        }
-    }
-    template <class F>
-    void for_cells(dvec3 a, dvec3 b, F&& f) const {
-        int i0[3], i1[3];
-        cell_range(a, b, i0, i1);
-        for (int z = i0[2]; z <= i1[2]; ++z)
-            for (int y = i0[1]; y <= i1[1]; ++y)
-                for (int x = i0[0]; x <= i1[0]; ++x) f(size_t((z * n[1] + y) * n[0] + x));
-    }
-};
-
+// A grid over one instance's triangles.
 Grid3 build_grid(const Scene& scene, const Instance& inst, const Bounds& box) {
-    Grid3 g;
-    const dvec3 ext = box.hi - box.lo;
-    const double longest = std::max({ext.x, ext.y, ext.z, 1e-300});
-    const double cells_per_axis = std::max(1.0, std::cbrt(double(inst.triangle_count)) * 1.5);
-    g.lo = box.lo;
-    g.h = longest / cells_per_axis;
-    for (int k = 0; k < 3; ++k) g.n[k] = std::clamp(int(std::ceil(ext[k] / g.h)), 1, 512);
-    const size_t ncells = size_t(g.n[0]) * g.n[1] * g.n[2];
-    g.cells.build(ncells, inst.triangle_count, [&](size_t i, auto emit) {
+    Grid3 g(box.lo, box.hi, inst.triangle_count, 2.0);
+    g.cells.build(g.cell_count(), inst.triangle_count, [&](size_t i, auto emit) {
         const Triangle& t = scene.triangles[inst.first_triangle + i];
         const dvec3 p = scene.positions[t.v[0]], q = scene.positions[t.v[1]], r = scene.positions[t.v[2]];
-        g.for_cells(glm::min(p, glm::min(q, r)), glm::max(p, glm::max(q, r)), emit);
+        g.for_box(glm::min(p, glm::min(q, r)), glm::max(p, glm::max(q, r)), emit);
     });
     return g;
 }
@@ -102,7 +73,7 @@ std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<B
             double best = tol * tol;
             uint32_t best_tri = kNone;
             seen.next_query();
-            grid.for_cells(M - dvec3(tol), M + dvec3(tol), [&](size_t c) {
+            grid.for_box(M - dvec3(tol), M + dvec3(tol), [&](size_t c) {
                 for (const uint32_t* it = grid.cells.begin(c); it != grid.cells.end(c); ++it) {
                     if (!seen.first_visit(*it)) continue;
                     const uint32_t tri = inst.first_triangle + *it;

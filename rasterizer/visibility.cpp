@@ -84,9 +84,9 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
             const double s0 = s[T.v[0]], s1 = s[T.v[1]], s2 = s[T.v[2]];
             if (s0 <= 0 && s1 <= 0 && s2 <= 0) continue;  // wholly behind: hides nothing
             const dvec3 Q1 = scene.positions[T.v[0]];
-            const OccItem item{Q1, triangle_normal(Q1, scene.positions[T.v[1]], scene.positions[T.v[2]]),
-                               std::nextafter(float(std::min({s0, s1, s2})), -HUGE_VALF),
-                               std::nextafter(float(std::max({s0, s1, s2})), HUGE_VALF), uint32_t(t)};
+            OccItem item{Q1, triangle_normal(Q1, scene.positions[T.v[1]], scene.positions[T.v[2]]),
+                         std::nextafter(float(std::min({s0, s1, s2})), -HUGE_VALF),
+                         std::nextafter(float(std::max({s0, s1, s2})), HUGE_VALF), uint32_t(t)};
             if (!cam.orthographic && (s0 <= s_eps || s1 <= s_eps || s2 <= s_eps)) {
                 global[c].push_back(item);  // its image is unbounded
                 continue;
@@ -94,6 +94,10 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
             const dvec2 a = glm::min(px[T.v[0]], glm::min(px[T.v[1]], px[T.v[2]]));
             const dvec2 b = glm::max(px[T.v[0]], glm::max(px[T.v[1]], px[T.v[2]]));
             if (b.x < 0 || b.y < 0 || a.x > cam.width || a.y > cam.height) continue;  // off the image
+            item.x_lo = std::nextafter(float(a.x), -HUGE_VALF);
+            item.y_lo = std::nextafter(float(a.y), -HUGE_VALF);
+            item.x_hi = std::nextafter(float(b.x), HUGE_VALF);
+            item.y_hi = std::nextafter(float(b.y), HUGE_VALF);
             items[c].push_back(item);
             box_lo[c].push_back(a);
             box_hi[c].push_back(b);
@@ -107,9 +111,18 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
         hi.insert(hi.end(), box_hi[c].begin(), box_hi[c].end());
     }
     if (brute) return occ;
+    // Image cells for the rays, world cells for the pierce tests.
     occ.grid = ImageGrid(cam.width, cam.height, cell_size_for(cam, occ.items.size()));
     occ.cells.build(occ.grid.cells(), occ.items.size(),
                     [&](size_t i, auto emit) { occ.grid.for_box(lo[i], hi[i], emit); });
+    const Bounds box = scene_bounds(scene);
+    const dvec3 pad(1e-9 * diagonal);
+    occ.space = Grid3(box.lo - pad, box.hi + pad, occ.item_count(), 2.0);
+    occ.space.cells.build(occ.space.cell_count(), occ.item_count(), [&](size_t i, auto emit) {
+        const Triangle& T = scene.triangles[occ.item(uint32_t(i)).tri];
+        const dvec3 p = scene.positions[T.v[0]], q = scene.positions[T.v[1]], r = scene.positions[T.v[2]];
+        occ.space.for_box(glm::min(p, glm::min(q, r)) - pad, glm::max(p, glm::max(q, r)) + pad, emit);
+    });
     return occ;
 }
 
@@ -136,6 +149,7 @@ bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident
     const dvec3 R = occ.cam.orthographic ? P - sP * f.t_hat : f.C;
     const dvec3 d = P - R;
     auto test = [&](const OccItem& it) {
+        if (it.box_misses(px, px)) return false;  // its image does not cover P's pixel
         if (std::find(incident, incident + n_incident, it.tri) != incident + n_incident) return false;
         return hides(occ, it, R, d, sP);
     };
