@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "parallel.hpp"
+
 namespace lw {
 
 struct CellLists {
@@ -15,16 +17,33 @@ struct CellLists {
     std::vector<uint32_t> items;
 
     // cells_of(item, emit) calls emit(cell) for each cell the item touches.
+    // With several threads, each counts and fills a contiguous range of
+    // items at offsets fixed by the ranges before it: the same lists as
+    // one thread makes.
     template <class CellsOf>
-    void build(size_t cell_count, size_t item_count, CellsOf&& cells_of) {
+    void build(size_t cell_count, size_t item_count, CellsOf&& cells_of, int threads = 1) {
+        const size_t workers = std::clamp<size_t>(item_count / 8192, 1, size_t(worker_count(threads)));
+        const size_t range = (item_count + workers - 1) / std::max<size_t>(workers, 1);
+        std::vector<std::vector<uint32_t>> count(workers, std::vector<uint32_t>(cell_count, 0));
+        parallel_chunks(item_count, int(workers), std::max<size_t>(range, 1), [&](int, size_t w, size_t lo, size_t hi) {
+            for (size_t i = lo; i < hi; ++i) cells_of(i, [&](size_t c) { ++count[w][c]; });
+        });
+        // count[w][c] becomes where range w starts writing in cell c.
         start.assign(cell_count + 1, 0);
-        for (size_t i = 0; i < item_count; ++i)
-            cells_of(i, [&](size_t c) { ++start[c + 1]; });
-        for (size_t c = 0; c < cell_count; ++c) start[c + 1] += start[c];
-        items.resize(start[cell_count]);
-        std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-        for (size_t i = 0; i < item_count; ++i)
-            cells_of(i, [&](size_t c) { items[fill[c]++] = static_cast<uint32_t>(i); });
+        uint32_t total = 0;
+        for (size_t c = 0; c < cell_count; ++c) {
+            start[c] = total;
+            for (size_t w = 0; w < workers; ++w) {
+                const uint32_t n = count[w][c];
+                count[w][c] = total;
+                total += n;
+            }
+        }
+        start[cell_count] = total;
+        items.resize(total);
+        parallel_chunks(item_count, int(workers), std::max<size_t>(range, 1), [&](int, size_t w, size_t lo, size_t hi) {
+            for (size_t i = lo; i < hi; ++i) cells_of(i, [&](size_t c) { items[count[w][c]++] = static_cast<uint32_t>(i); });
+        });
     }
     const uint32_t* begin(size_t c) const { return items.data() + start[c]; }
     const uint32_t* end(size_t c) const { return items.data() + start[c + 1]; }

@@ -73,48 +73,63 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
             px[v] = s[v] > s_eps || cam.orthographic ? to_pixel(cam, scene.positions[v]) : dvec2(0.0);
         }
     });
-    // Each triangle that may hide something, with its image's bounding box.
+    // Each triangle that may hide something, with its image's bounding box:
+    // counted per chunk first, then written in place at the chunk's offset.
+    enum Role : uint8_t { kNone, kItem, kGlobal };
+    auto role = [&](const Triangle& T) {
+        const double s0 = s[T.v[0]], s1 = s[T.v[1]], s2 = s[T.v[2]];
+        if (s0 <= 0 && s1 <= 0 && s2 <= 0) return kNone;  // wholly behind: hides nothing
+        if (!cam.orthographic && (s0 <= s_eps || s1 <= s_eps || s2 <= s_eps)) return kGlobal;  // unbounded image
+        const dvec2 a = glm::min(px[T.v[0]], glm::min(px[T.v[1]], px[T.v[2]]));
+        const dvec2 b = glm::max(px[T.v[0]], glm::max(px[T.v[1]], px[T.v[2]]));
+        return b.x < 0 || b.y < 0 || a.x > cam.width || a.y > cam.height ? kNone : kItem;  // off the image: none
+    };
     constexpr size_t kChunk = 1 << 15;
     const size_t chunks = (nt + kChunk - 1) / kChunk;
-    std::vector<std::vector<OccItem>> items(chunks), global(chunks);
-    std::vector<std::vector<dvec2>> box_lo(chunks), box_hi(chunks);
+    std::vector<size_t> n_items(chunks + 1, 0), n_global(chunks + 1, 0);
     parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
         for (size_t t = lo; t < hi; ++t) {
+            const Role r = role(scene.triangles[t]);
+            n_items[c + 1] += r == kItem;
+            n_global[c + 1] += r == kGlobal;
+        }
+    });
+    for (size_t c = 0; c < chunks; ++c) {
+        n_items[c + 1] += n_items[c];
+        n_global[c + 1] += n_global[c];
+    }
+    occ.items.resize(n_items[chunks]);
+    occ.global.resize(n_global[chunks]);
+    parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
+        size_t ni = n_items[c], ng = n_global[c];
+        for (size_t t = lo; t < hi; ++t) {
             const Triangle& T = scene.triangles[t];
-            const double s0 = s[T.v[0]], s1 = s[T.v[1]], s2 = s[T.v[2]];
-            if (s0 <= 0 && s1 <= 0 && s2 <= 0) continue;  // wholly behind: hides nothing
+            const Role r = role(T);
+            if (r == kNone) continue;
             const dvec3 Q1 = scene.positions[T.v[0]];
             OccItem item{Q1, triangle_normal(Q1, scene.positions[T.v[1]], scene.positions[T.v[2]]),
-                         std::nextafter(float(std::min({s0, s1, s2})), -HUGE_VALF),
-                         std::nextafter(float(std::max({s0, s1, s2})), HUGE_VALF), uint32_t(t)};
-            if (!cam.orthographic && (s0 <= s_eps || s1 <= s_eps || s2 <= s_eps)) {
-                global[c].push_back(item);  // its image is unbounded
+                         std::nextafter(float(std::min({s[T.v[0]], s[T.v[1]], s[T.v[2]]})), -HUGE_VALF),
+                         std::nextafter(float(std::max({s[T.v[0]], s[T.v[1]], s[T.v[2]]})), HUGE_VALF), uint32_t(t)};
+            if (r == kGlobal) {
+                occ.global[ng++] = item;
                 continue;
             }
             const dvec2 a = glm::min(px[T.v[0]], glm::min(px[T.v[1]], px[T.v[2]]));
             const dvec2 b = glm::max(px[T.v[0]], glm::max(px[T.v[1]], px[T.v[2]]));
-            if (b.x < 0 || b.y < 0 || a.x > cam.width || a.y > cam.height) continue;  // off the image
-            item.x_lo = std::nextafter(float(a.x), -HUGE_VALF);
+            item.x_lo = std::nextafter(float(a.x), -HUGE_VALF);  // image box, rounded outwards
             item.y_lo = std::nextafter(float(a.y), -HUGE_VALF);
             item.x_hi = std::nextafter(float(b.x), HUGE_VALF);
             item.y_hi = std::nextafter(float(b.y), HUGE_VALF);
-            items[c].push_back(item);
-            box_lo[c].push_back(a);
-            box_hi[c].push_back(b);
+            occ.items[ni++] = item;
         }
     });
-    std::vector<dvec2> lo, hi;
-    for (size_t c = 0; c < chunks; ++c) {
-        occ.items.insert(occ.items.end(), items[c].begin(), items[c].end());
-        occ.global.insert(occ.global.end(), global[c].begin(), global[c].end());
-        lo.insert(lo.end(), box_lo[c].begin(), box_lo[c].end());
-        hi.insert(hi.end(), box_hi[c].begin(), box_hi[c].end());
-    }
     if (brute) return occ;
     // Image cells for the rays, world cells for the pierce tests.
     occ.grid = ImageGrid(cam.width, cam.height, cell_size_for(cam, occ.items.size()));
-    occ.cells.build(occ.grid.cells(), occ.items.size(),
-                    [&](size_t i, auto emit) { occ.grid.for_box(lo[i], hi[i], emit); });
+    occ.cells.build(occ.grid.cells(), occ.items.size(), [&](size_t i, auto emit) {
+        const OccItem& it = occ.items[i];
+        occ.grid.for_box(dvec2(it.x_lo, it.y_lo), dvec2(it.x_hi, it.y_hi), emit);
+    }, threads);
     const Bounds box = scene_bounds(scene);
     const dvec3 pad(1e-9 * diagonal);
     occ.space = Grid3(box.lo - pad, box.hi + pad, occ.item_count(), 2.0);
@@ -122,7 +137,7 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
         const Triangle& T = scene.triangles[occ.item(uint32_t(i)).tri];
         const dvec3 p = scene.positions[T.v[0]], q = scene.positions[T.v[1]], r = scene.positions[T.v[2]];
         occ.space.for_box(glm::min(p, glm::min(q, r)) - pad, glm::max(p, glm::max(q, r)) + pad, emit);
-    });
+    }, threads);
     return occ;
 }
 
