@@ -16,6 +16,8 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# zlib deflates our PNGs: several times faster than stb_image_write's encoder.
+find_package(ZLIB REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
 # --- the library --------------------------------------------------------
@@ -24,7 +26,7 @@ add_library(rasterizer STATIC ${LW_SOURCES})
 target_include_directories(rasterizer
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer ${STB_INCLUDE_DIR})
-target_link_libraries(rasterizer PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(rasterizer PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
 target_compile_options(rasterizer PRIVATE -Wall -Wextra)
 
 # --- the command --------------------------------------------------------

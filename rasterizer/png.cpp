@@ -1,5 +1,5 @@
 // PNG output: our own antialiased stroke rasterizer drawing what the SVG
-// says (round caps and joins, dashed hidden layer), encoded by stb.
+// says (round caps and joins, dashed hidden layer), encoded with zlib.
 //
 // A layer (hidden, then visible) is the union of capsules: one around every
 // drawn piece of every segment (a whole segment when solid, each dash's
@@ -18,19 +18,7 @@
 
 #include <glm/common.hpp>
 
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#endif
-#include <stb_image_write.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+#include <zlib.h>
 
 namespace lw {
 namespace {
@@ -311,18 +299,45 @@ void draw_layer(std::vector<uint8_t>& rgba, MaskLayer& m, const Drawing& d, bool
     if (any) composite(rgba, m, color);
 }
 
-// stb callback: appends the encoded bytes.
-void append_bytes(void* ctx, void* data, int size) {
-    auto* out = static_cast<std::vector<uint8_t>*>(ctx);
-    const auto* p = static_cast<const uint8_t*>(data);
-    out->insert(out->end(), p, p + size);
+// One PNG chunk: length, type, data, CRC of type and data.
+void put_chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data, size_t n) {
+    auto be32 = [&](uint32_t v) { for (int k = 3; k >= 0; --k) out.push_back(uint8_t(v >> (8 * k))); };
+    be32(uint32_t(n));
+    const size_t at = out.size();
+    out.insert(out.end(), type, type + 4);
+    out.insert(out.end(), data, data + n);
+    be32(uint32_t(crc32(0L, out.data() + at, uInt(n + 4))));
+}
+
+// RGBA8 to PNG: every row filtered with "Up" (the first with "None"), then
+// deflated by zlib at level 6. The same bytes for the same pixels.
+std::vector<uint8_t> encode_png(const std::vector<uint8_t>& rgba, int w, int h) {
+    const size_t stride = size_t(w) * 4;
+    std::vector<uint8_t> raw((stride + 1) * size_t(h));
+    for (size_t y = 0; y < size_t(h); ++y) {
+        uint8_t* row = raw.data() + y * (stride + 1);
+        const uint8_t* src = rgba.data() + y * stride;
+        row[0] = y == 0 ? 0 : 2;
+        for (size_t x = 0; x < stride; ++x) row[1 + x] = uint8_t(src[x] - (y == 0 ? 0 : src[x - stride]));
+    }
+    uLongf zlen = compressBound(uLong(raw.size()));
+    std::vector<uint8_t> z(zlen);
+    if (compress2(z.data(), &zlen, raw.data(), uLong(raw.size()), 6) != Z_OK) throw Error("png: compression failed");
+    std::vector<uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    const uint8_t ihdr[13] = {uint8_t(w >> 24), uint8_t(w >> 16), uint8_t(w >> 8), uint8_t(w),
+                              uint8_t(h >> 24), uint8_t(h >> 16), uint8_t(h >> 8), uint8_t(h),
+                              8, 6, 0, 0, 0};  // 8 bits, RGBA, deflate, adaptive filters, no interlace
+    put_chunk(out, "IHDR", ihdr, sizeof ihdr);
+    put_chunk(out, "IDAT", z.data(), zlen);
+    put_chunk(out, "IEND", nullptr, 0);
+    return out;
 }
 
 }  // namespace
 
 std::vector<uint8_t> png_image(const Drawing& d, const Style& s) {
     const int w = d.camera.width, h = d.camera.height;
-    // Sizes stb (int arithmetic) and the sample grid can handle.
+    // Sizes zlib (one call) and the sample grid can handle.
     if (w <= 0 || h <= 0 || (static_cast<long long>(w) * 4 + 1) * h > INT_MAX / 2)
         throw Error("png: invalid image size " + std::to_string(w) + "x" + std::to_string(h));
     // Background, or transparent black.
@@ -340,11 +355,7 @@ std::vector<uint8_t> png_image(const Drawing& d, const Style& s) {
     for (double v : hidden.dash) hidden.period += v;
     draw_layer(rgba, m, d, false, s.hidden, hidden);
     draw_layer(rgba, m, d, true, s.visible, Pen{s.stroke_px / 2.0, {}, 0.0});
-    // Encode.
-    std::vector<uint8_t> out;
-    if (!stbi_write_png_to_func(append_bytes, &out, w, h, 4, rgba.data(), w * 4))
-        throw Error("png: encoding failed");
-    return out;
+    return encode_png(rgba, w, h);
 }
 
 }  // namespace lw
