@@ -41,3 +41,6 @@ if(LINEWORK_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# --- benchmarks -------------------------------------------------------------
+add_subdirectory(bench)

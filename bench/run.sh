@@ -8,7 +8,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 lw=${1:-$root/build/linework}; runs=${2:-5}
 work=$(mktemp -d /tmp/linework-bench.XXXXXX)
-knot=$root/build/make_knot
+knot=$(dirname "$lw")/make_knot
 engine=$root/../shared/corpus/models/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
 engine_cam="--size 1024x1024 --eye 1435.813,1032.394,1429.812 --target 0,-44.465,-6 --up -0.33129,0.88345,-0.33129 --fov 18.0107"
 knot_cam="--size 1024x1024 --eye 3.8099,-4.7894,4.2259 --target 0.14739,0,0 --up -0.34865,0.45593,0.81888 --fov 30"

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include "linework/linework.hpp"
@@ -119,7 +121,19 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
     std::vector<std::string> notes;
     const lw::Camera cam = lw::choose_camera(scene, view, &notes);
     for (const std::string& n : notes) std::cerr << "linework: note: " << n << "\n";
+    // A progress line for long renders, only when stderr is a terminal.
+    const auto started = Clock::now();
+    bool progress_shown = false;
+    if (isatty(STDERR_FILENO))
+        opt.progress = [&, last = started](size_t done, size_t total) mutable {
+            const auto now = Clock::now();
+            if (now - started < std::chrono::seconds(1) || now - last < std::chrono::milliseconds(200)) return;
+            last = now;
+            progress_shown = true;
+            std::fprintf(stderr, "\rlinework: hidden lines %zu/%zu edges (%.0f%%)", done, total, 100.0 * double(done) / double(total));
+        };
     const lw::Drawing drawing = lw::render(scene, cam, opt);
+    if (progress_shown) std::fprintf(stderr, "\r\033[K");
 
     t0 = Clock::now();
     // Every output is made in memory first, then each written atomically.

@@ -1,6 +1,7 @@
 // The whole pipeline for one camera: the stages in order, each a plain
 // function from one data type to the next.
 #include <chrono>
+#include <mutex>
 
 #include <glm/geometric.hpp>
 
@@ -129,6 +130,8 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     std::vector<std::vector<Polyline>> chunk_lines((drawn.size() + kChunk - 1) / kChunk);
     std::vector<RenderStats> chunk_stats(chunk_lines.size());
     std::vector<SplitCounts> chunk_counts(chunk_lines.size());
+    std::mutex progress_lock;
+    size_t done = 0;
     parallel_chunks(drawn.size(), workers, kChunk, [&](int w, size_t c, size_t lo, size_t hi) {
         SplitScratch& s = scratch[size_t(w)];
         for (size_t i = lo; i < hi; ++i) {
@@ -138,6 +141,11 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
                 continue;
             }
             visible_runs(edges, cam, drawn[i], occ, s.taus, opt.keep_hidden, chunk_lines[c], chunk_stats[c]);  // 6, 7
+        }
+        if (opt.progress) {
+            const std::lock_guard<std::mutex> hold(progress_lock);
+            done += hi - lo;
+            opt.progress(done, drawn.size());
         }
     });
     for (size_t c = 0; c < chunk_lines.size(); ++c) {

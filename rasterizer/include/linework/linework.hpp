@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -192,6 +193,9 @@ struct RenderOptions {
     // clipped and projected (no hidden-line removal), 3 split into pieces
     // (one polyline a piece, all "visible"), 4 visibility (the drawing).
     int stage = 4;
+    // Called now and then from worker threads (one call at a time) with the
+    // drawn edges done so far and their total; empty: no calls.
+    std::function<void(size_t done, size_t total)> progress;
 };
 
 // One output polyline: a maximal run of one edge with one visibility, in
