@@ -17,15 +17,22 @@ int sgn(double y) { return std::abs(y) <= kOnLine ? 0 : (y > 0 ? 1 : -1); }
 
 }  // namespace
 
-void segment_crossings(dvec2 P1, dvec2 P2, dvec2 Q1, dvec2 Q2, std::vector<double>& betas) {
-    const double L = glm::length(P2 - P1);
-    if (!(L > 0.0)) return;
-    const dvec2 u = (P2 - P1) / L;                           // u = (P2 - P1)/|P2 - P1|
-    const dvec2 v{-u.y, u.x};                                // v = u-perp
-    const dvec2 O = P1;                                      // origin O := P1
-    const double x1 = glm::dot(Q1 - O, u), y1 = glm::dot(Q1 - O, v);  // x1, y1
-    const double x2 = glm::dot(Q2 - O, u), y2 = glm::dot(Q2 - O, v);  // x2, y2
+SegmentFrame segment_frame(dvec2 P1, dvec2 P2) {
+    SegmentFrame f;
+    f.L = glm::length(P2 - P1);
+    f.O = P1;                                                 // origin O := P1
+    f.u = f.L > 0.0 ? (P2 - P1) / f.L : dvec2(1.0, 0.0);      // u = (P2 - P1)/|P2 - P1|
+    f.v = {-f.u.y, f.u.x};                                    // v = u-perp
+    return f;
+}
+
+void segment_crossings(const SegmentFrame& f, dvec2 Q1, dvec2 Q2, std::vector<double>& betas) {
+    if (!(f.L > 0.0)) return;
+    const double x1 = glm::dot(Q1 - f.O, f.u), y1 = glm::dot(Q1 - f.O, f.v);  // x1, y1
+    const double x2 = glm::dot(Q2 - f.O, f.u), y2 = glm::dot(Q2 - f.O, f.v);  // x2, y2
     const int s1 = sgn(y1), s2 = sgn(y2);
+    if (s1 == s2 && s1 != 0) return;  // sgn(y1) = sgn(y2): same side, no crossing
+    const double L = f.L;
     auto keep = [&](double beta) {
         if (beta >= 0.0 && beta <= 1.0) betas.push_back(beta);
     };
@@ -39,10 +46,13 @@ void segment_crossings(dvec2 P1, dvec2 P2, dvec2 Q1, dvec2 Q2, std::vector<doubl
     }
     if (s1 == 0) return keep(x1 / L);  // Q1 touches P1P2's line
     if (s2 == 0) return keep(x2 / L);  // Q2 touches it
-    if (s1 == s2) return;              // sgn(y1) = sgn(y2): same side, no crossing
     const double alpha = y1 / (y1 - y2);                     // alpha = y1/(y1 - y2)
     const dvec2 I = (1.0 - alpha) * Q1 + alpha * Q2;         // I = (1 - alpha)Q1 + alpha Q2
-    keep(glm::dot(I - P1, u) / L);                           // beta = |I - P1|/|P2 - P1| (signed)
+    keep(glm::dot(I - f.O, f.u) / L);                        // beta = |I - P1|/|P2 - P1| (signed)
+}
+
+void segment_crossings(dvec2 P1, dvec2 P2, dvec2 Q1, dvec2 Q2, std::vector<double>& betas) {
+    segment_crossings(segment_frame(P1, P2), Q1, Q2, betas);
 }
 
 double segment_pierce(dvec3 A, dvec3 B, dvec3 Q1, dvec3 Q2, dvec3 Q3) {
@@ -84,14 +94,18 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
     // Crossings with the outlines near it (problem 3).
     std::vector<double>& betas = scratch.betas;
     betas.clear();
+    const SegmentFrame frame = segment_frame(P1, P2);  // problem 3's frame along P1P2
+    const dvec2 box_lo = glm::min(P1, P2) - dvec2(1e-9), box_hi = glm::max(P1, P2) + dvec2(1e-9);
     // A crossing where the outline lies behind the edge cannot change what
     // hides the edge (the occluders it bounds start or end beyond the
     // point): only crossings with the outline in front, or level, are kept.
     auto cross = [&](uint32_t i) {
         const ClippedEdge& o = outlines.segs[i];
         if (o.edge == e.edge) return;
+        const dvec2 q_lo = glm::min(outlines.p[i], outlines.q[i]), q_hi = glm::max(outlines.p[i], outlines.q[i]);
+        if (q_hi.x < box_lo.x || q_hi.y < box_lo.y || q_lo.x > box_hi.x || q_lo.y > box_hi.y) return;  // boxes apart
         const size_t first = betas.size();
-        segment_crossings(P1, P2, outlines.p[i], outlines.q[i], betas);
+        segment_crossings(frame, outlines.p[i], outlines.q[i], betas);
         size_t kept = first;
         const dvec2 Q1 = outlines.p[i], dq = outlines.q[i] - Q1;
         const double dq2 = glm::dot(dq, dq);
@@ -120,7 +134,6 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
     // Points where the edge pierces a triangle in 3-D.
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
-    const dvec2 box_lo = glm::min(P1, P2), box_hi = glm::max(P1, P2);
     const float s_lo = std::nextafter(float(std::min(e.sA, e.sB)), -HUGE_VALF);  // rounded outwards
     const float s_hi = std::nextafter(float(std::max(e.sA, e.sB)), HUGE_VALF);
     for_occluders_along(occ, e.A, e.B, scratch.seen_tris, [&](const OccItem& it) {

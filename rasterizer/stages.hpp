@@ -55,6 +55,13 @@ double depth_at(const Camera& cam, const ClippedEdge& e, double tau);
 // parameters on P1->P2 in [0, 1] where Q1Q2 meets it: one crossing, a
 // touching endpoint, or both ends of a collinear overlap.
 void segment_crossings(dvec2 P1, dvec2 P2, dvec2 Q1, dvec2 Q2, std::vector<double>& betas);
+// The same with problem 3's frame along P1P2 (O = P1, u, v = u-perp, L) made once.
+struct SegmentFrame {
+    dvec2 O{0.0}, u{1.0, 0.0}, v{0.0, 1.0};
+    double L = 0;
+};
+SegmentFrame segment_frame(dvec2 P1, dvec2 P2);
+void segment_crossings(const SegmentFrame& f, dvec2 Q1, dvec2 Q2, std::vector<double>& betas);
 
 // The parameter t in (0, 1) where segment AB pierces triangle Q1Q2Q3, or -1.
 double segment_pierce(dvec3 A, dvec3 B, dvec3 Q1, dvec3 Q2, dvec3 Q3);
@@ -94,7 +101,26 @@ struct OccItem {
     float s_lo = 0, s_hi = 0; // its range of view distance s, rounded outwards
     uint32_t tri = 0;         // index into Scene::triangles
     float x_lo = -HUGE_VALF, y_lo = -HUGE_VALF, x_hi = HUGE_VALF, y_hi = HUGE_VALF;  // image box, rounded outwards
+    // Its image's corners and 1/(side lengths), for a quick filter (items
+    // whose corners are all within 1e5 px of the image only).
+    float px[3] = {0, 0, 0}, py[3] = {0, 0, 0}, inv_len[3] = {0, 0, 0};
+    bool has_image = false;
     bool box_misses(dvec2 lo, dvec2 hi) const { return x_hi < lo.x || y_hi < lo.y || x_lo > hi.x || y_lo > hi.y; }
+    // Is pixel p clearly outside its image triangle: more than 0.05 px on
+    // the outer side of one side while more than 0.05 px inside another?
+    // A quick filter only; the verdict is problem 4's.
+    bool image_misses(dvec2 p) const {
+        if (!has_image) return false;
+        constexpr float kMargin = 0.05f;
+        bool below = false, above = false;
+        for (int k = 0; k < 3; ++k) {
+            const int j = k == 2 ? 0 : k + 1;
+            const float dist = ((px[j] - px[k]) * (float(p.y) - py[k]) - (py[j] - py[k]) * (float(p.x) - px[k])) * inv_len[k];
+            below |= dist < -kMargin;
+            above |= dist > kMargin;
+        }
+        return below && above;
+    }
 };
 struct Occluders {
     const Scene* scene = nullptr;

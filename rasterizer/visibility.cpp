@@ -120,6 +120,16 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
             item.y_lo = std::nextafter(float(a.y), -HUGE_VALF);
             item.x_hi = std::nextafter(float(b.x), HUGE_VALF);
             item.y_hi = std::nextafter(float(b.y), HUGE_VALF);
+            const dvec2 far = glm::max(glm::abs(a), glm::abs(b));
+            if (far.x < 1e5 && far.y < 1e5) {
+                for (int k = 0; k < 3; ++k) {
+                    item.px[k] = float(px[T.v[k]].x);
+                    item.py[k] = float(px[T.v[k]].y);
+                    const double len = glm::length(px[T.v[(k + 1) % 3]] - px[T.v[k]]);
+                    item.inv_len[k] = len > 1e-6 ? float(1.0 / len) : 0.0f;
+                }
+                item.has_image = true;
+            }
             occ.items[ni++] = item;
         }
     });
@@ -164,7 +174,7 @@ bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident
     const dvec3 R = occ.cam.orthographic ? P - sP * f.t_hat : f.C;
     const dvec3 d = P - R;
     auto test = [&](const OccItem& it) {
-        if (it.box_misses(px, px)) return false;  // its image does not cover P's pixel
+        if (it.box_misses(px, px) || it.image_misses(px)) return false;  // its image does not cover P's pixel
         if (std::find(incident, incident + n_incident, it.tri) != incident + n_incident) return false;
         return hides(occ, it, R, d, sP);
     };
