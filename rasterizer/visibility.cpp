@@ -138,7 +138,23 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     occ.grid = ImageGrid(cam.width, cam.height, cell_size_for(cam, occ.items.size()));
     occ.cells.build(occ.grid.cells(), occ.items.size(), [&](size_t i, auto emit) {
         const OccItem& it = occ.items[i];
-        occ.grid.for_box(dvec2(it.x_lo, it.y_lo), dvec2(it.x_hi, it.y_hi), emit);
+        if (!it.has_image) return occ.grid.for_box(dvec2(it.x_lo, it.y_lo), dvec2(it.x_hi, it.y_hi), emit);
+        // Only the cells the image triangle itself touches, not all of its box.
+        const Triangle& T = scene.triangles[it.tri];
+        const dvec2 a = px[T.v[0]], b = px[T.v[1]], c = px[T.v[2]];
+        const double orient = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) >= 0 ? 1.0 : -1.0;
+        const dvec2 corner[3] = {a, b, c};
+        occ.grid.for_box(dvec2(it.x_lo, it.y_lo), dvec2(it.x_hi, it.y_hi), [&](size_t cell) {
+            const double x0 = double(cell % size_t(occ.grid.nx)) * occ.grid.cell, y0 = double(cell / size_t(occ.grid.nx)) * occ.grid.cell;
+            for (int k = 0; k < 3; ++k) {
+                const dvec2 p = corner[k], q = corner[(k + 1) % 3];
+                const dvec2 e = orient * (q - p);
+                // The cell corner farthest inside this side; the cell misses if even it is outside.
+                const double fx = e.y < 0 ? x0 + occ.grid.cell : x0, fy = e.x > 0 ? y0 + occ.grid.cell : y0;
+                if (e.x * (fy - p.y) - e.y * (fx - p.x) < -1e-6 * (std::abs(e.x) + std::abs(e.y))) return;
+            }
+            emit(cell);
+        });
     }, threads);
     const Bounds box = scene_bounds(scene);
     const dvec3 pad(1e-9 * diagonal);
