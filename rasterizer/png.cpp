@@ -310,7 +310,7 @@ void put_chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data,
 }
 
 // RGBA8 to PNG: every row filtered with "Up" (the first with "None"), then
-// deflated by zlib at level 6. The same bytes for the same pixels.
+// deflated by zlib at level 3. The same bytes for the same pixels.
 std::vector<uint8_t> encode_png(const std::vector<uint8_t>& rgba, int w, int h) {
     const size_t stride = size_t(w) * 4;
     std::vector<uint8_t> raw((stride + 1) * size_t(h));
@@ -322,7 +322,7 @@ std::vector<uint8_t> encode_png(const std::vector<uint8_t>& rgba, int w, int h) 
     }
     uLongf zlen = compressBound(uLong(raw.size()));
     std::vector<uint8_t> z(zlen);
-    if (compress2(z.data(), &zlen, raw.data(), uLong(raw.size()), 6) != Z_OK) throw Error("png: compression failed");
+    if (compress2(z.data(), &zlen, raw.data(), uLong(raw.size()), 3) != Z_OK) throw Error("png: compression failed");
     std::vector<uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     const uint8_t ihdr[13] = {uint8_t(w >> 24), uint8_t(w >> 16), uint8_t(w >> 8), uint8_t(w),
                               uint8_t(h >> 24), uint8_t(h >> 16), uint8_t(h >> 8), uint8_t(h),

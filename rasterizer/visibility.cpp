@@ -51,7 +51,7 @@ namespace {
 // Cell size for n items spread over the image: a few items per cell.
 double cell_size_for(const Camera& cam, size_t n) {
     const double area = double(cam.width) * cam.height;
-    return std::clamp(std::sqrt(area / double(std::max<size_t>(n, 1))) * 2.0, 2.0, 64.0);
+    return std::clamp(std::sqrt(area / double(std::max<size_t>(n, 1))) * 3.0, 2.0, 64.0);
 }
 
 }  // namespace
