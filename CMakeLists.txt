@@ -19,6 +19,11 @@ find_package(Threads REQUIRED)
 # zlib deflates our PNGs: several times faster than stb_image_write's encoder.
 find_package(ZLIB REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+# The glTF compression extensions: KHR_draco_mesh_compression (libdraco-dev)
+# and EXT_meshopt_compression (libmeshoptimizer-dev), both by their CMake
+# package files.
+find_package(draco REQUIRED)
+find_package(meshoptimizer REQUIRED)
 
 # --- the library --------------------------------------------------------
 file(GLOB LW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/*.cpp)
@@ -26,7 +31,8 @@ add_library(rasterizer STATIC ${LW_SOURCES})
 target_include_directories(rasterizer
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer ${STB_INCLUDE_DIR})
-target_link_libraries(rasterizer PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
+target_link_libraries(rasterizer PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB
+  draco::draco meshoptimizer::meshoptimizer)
 target_compile_options(rasterizer PRIVATE -Wall -Wextra)
 
 # --- the command --------------------------------------------------------
@@ -40,7 +46,13 @@ option(LINEWORK_TESTS "Build the tests" ON)
 if(LINEWORK_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The loader's tests write compressed files with the two encoders.
+  target_link_libraries(linework_tests PRIVATE draco::draco meshoptimizer::meshoptimizer)
 endif()
 
 # --- benchmarks -------------------------------------------------------------
 add_subdirectory(bench)
+
+# --- optional parts, one file each ------------------------------------------
+include(cmake/install.cmake OPTIONAL)   # cmake --install: library, header, CMake package
+include(cmake/fuzz.cmake OPTIONAL)      # libFuzzer targets (clang only)
