@@ -61,11 +61,8 @@ void grow(Bounds& b, dvec3 p) {
 }  // namespace
 
 Bounds scene_bounds(const Scene& scene) {
-    Bounds b;
-    for (const Triangle& t : scene.triangles)
-        for (uint32_t v : t.v) grow(b, scene.positions[v]);
-    for (const Segment& s : scene.lines)
-        for (uint32_t v : s.v) grow(b, scene.positions[v]);
+    Bounds b;  // every vertex is used by a triangle or a line (Scene::positions)
+    for (const dvec3& p : scene.positions) grow(b, p);
     return b;
 }
 

@@ -115,7 +115,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
 
     t0 = Clock::now();
     const Outlines outlines = index_outlines(std::move(outline_segs), cam, opt.brute);
-    const Occluders occ = build_occluders(scene, cam, diagonal, opt.brute, opt.threads);
+    const Occluders occ = build_occluders(scene, cam, diagonal, opt.brute, opt.threads, drawn.size());
     st.seconds_index = since(t0);
 
     // Stages 5-7 edge by edge, in chunks; chunk results joined in edge order.

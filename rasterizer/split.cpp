@@ -134,9 +134,8 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
     // Points where the edge pierces a triangle in 3-D.
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
-    const float s_lo = std::nextafter(float(std::min(e.sA, e.sB)), -HUGE_VALF);  // rounded outwards
-    const float s_hi = std::nextafter(float(std::max(e.sA, e.sB)), HUGE_VALF);
-    for_occluders_along(occ, e.A, e.B, scratch.seen_tris, [&](const OccItem& it) {
+    const float s_lo = float_below(std::min(e.sA, e.sB)), s_hi = float_above(std::max(e.sA, e.sB));
+    for_occluders_along(occ, e.A, e.B, P1, P2, scratch.seen_tris, [&](const OccItem& it) {
         if (it.s_hi < s_lo || it.s_lo > s_hi) return;  // no common depth: cannot meet
         if (it.box_misses(box_lo, box_hi)) return;      // no common image box: cannot meet
         if (std::find(inc, inc + edge.incident_count, it.tri) != inc + edge.incident_count) return;

@@ -93,6 +93,11 @@ std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<B
 
 namespace lw {
 
+// A float no greater (below) or no less (above) than x: rounding to float
+// moves by at most 2^-24 |x|; the margin is 2^-20 |x| plus a hair.
+inline float float_below(double x) { return float(x - (std::abs(x) * 0x1p-20 + 1e-30)); }
+inline float float_above(double x) { return float(x + (std::abs(x) * 0x1p-20 + 1e-30)); }
+
 // Stage 6 (visibility.cpp): every triangle that may hide something, indexed
 // by the image cells its projection covers.
 struct OccItem {
@@ -131,28 +136,40 @@ struct Occluders {
     CellLists cells;                // indices into `items`
     std::vector<OccItem> items;     // triangles that project into the image
     std::vector<OccItem> global;    // triangles reaching s <= 0: always tested
+    bool has_space = false;         // built only when many edges will ask it (see build_occluders)
     Grid3 space;                    // world-space grid of items then global (index items.size() + g)
     const OccItem& item(uint32_t i) const { return i < items.size() ? items[i] : global[i - items.size()]; }
     size_t item_count() const { return items.size() + global.size(); }
 };
-Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute, int threads);
+// `drawn` is the number of drawn edges that will look for pierce points.
+Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute, int threads,
+                          size_t drawn = 0);
 
 // Is point P (on a drawn edge, at image pixel `px`) hidden? `incident` are
 // the edge's own triangles, which never hide it. Counts one ray.
 bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident);
 
-// Calls f(item) once for every occluder that may meet the 3-D segment A-B.
+// Calls f(item) once for every occluder that may meet the segment A-B
+// (image pa-pb): from the world grid when there is one, else the image grid.
 template <class F>
-void for_occluders_along(const Occluders& occ, dvec3 A, dvec3 B, SeenStamps& seen, F&& f) {
+void for_occluders_along(const Occluders& occ, dvec3 A, dvec3 B, dvec2 pa, dvec2 pb, SeenStamps& seen, F&& f) {
     if (occ.brute) {
         for (const OccItem& it : occ.global) f(it);
         for (const OccItem& it : occ.items) f(it);
         return;
     }
     seen.next_query();
-    occ.space.for_segment(A, B, [&](size_t c) {
-        for (const uint32_t* it = occ.space.cells.begin(c); it != occ.space.cells.end(c); ++it)
-            if (seen.first_visit(*it)) f(occ.item(*it));
+    if (occ.has_space) {
+        occ.space.for_segment(A, B, [&](size_t c) {
+            for (const uint32_t* it = occ.space.cells.begin(c); it != occ.space.cells.end(c); ++it)
+                if (seen.first_visit(*it)) f(occ.item(*it));
+        });
+        return;
+    }
+    for (const OccItem& it : occ.global) f(it);
+    occ.grid.for_segment(pa, pb, [&](size_t c) {
+        for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it)
+            if (seen.first_visit(*it)) f(occ.items[*it]);
     });
 }
 

@@ -56,7 +56,8 @@ double cell_size_for(const Camera& cam, size_t n) {
 
 }  // namespace
 
-Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute, int threads) {
+Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal, bool brute, int threads,
+                          size_t drawn) {
     Occluders occ;
     occ.scene = &scene;
     occ.cam = cam;
@@ -87,9 +88,10 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     constexpr size_t kChunk = 1 << 15;
     const size_t chunks = (nt + kChunk - 1) / kChunk;
     std::vector<size_t> n_items(chunks + 1, 0), n_global(chunks + 1, 0);
+    std::vector<Role> roles(nt);
     parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
         for (size_t t = lo; t < hi; ++t) {
-            const Role r = role(scene.triangles[t]);
+            const Role r = roles[t] = role(scene.triangles[t]);
             n_items[c + 1] += r == kItem;
             n_global[c + 1] += r == kGlobal;
         }
@@ -103,23 +105,23 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
         size_t ni = n_items[c], ng = n_global[c];
         for (size_t t = lo; t < hi; ++t) {
-            const Triangle& T = scene.triangles[t];
-            const Role r = role(T);
+            const Role r = roles[t];
             if (r == kNone) continue;
+            const Triangle& T = scene.triangles[t];
             const dvec3 Q1 = scene.positions[T.v[0]];
             OccItem item{Q1, triangle_normal(Q1, scene.positions[T.v[1]], scene.positions[T.v[2]]),
-                         std::nextafter(float(std::min({s[T.v[0]], s[T.v[1]], s[T.v[2]]})), -HUGE_VALF),
-                         std::nextafter(float(std::max({s[T.v[0]], s[T.v[1]], s[T.v[2]]})), HUGE_VALF), uint32_t(t)};
+                         float_below(std::min(std::min(s[T.v[0]], s[T.v[1]]), s[T.v[2]])),
+                         float_above(std::max(std::max(s[T.v[0]], s[T.v[1]]), s[T.v[2]])), uint32_t(t)};
             if (r == kGlobal) {
                 occ.global[ng++] = item;
                 continue;
             }
             const dvec2 a = glm::min(px[T.v[0]], glm::min(px[T.v[1]], px[T.v[2]]));
             const dvec2 b = glm::max(px[T.v[0]], glm::max(px[T.v[1]], px[T.v[2]]));
-            item.x_lo = std::nextafter(float(a.x), -HUGE_VALF);  // image box, rounded outwards
-            item.y_lo = std::nextafter(float(a.y), -HUGE_VALF);
-            item.x_hi = std::nextafter(float(b.x), HUGE_VALF);
-            item.y_hi = std::nextafter(float(b.y), HUGE_VALF);
+            item.x_lo = float_below(a.x);  // image box, rounded outwards
+            item.y_lo = float_below(a.y);
+            item.x_hi = float_above(b.x);
+            item.y_hi = float_above(b.y);
             const dvec2 far = glm::max(glm::abs(a), glm::abs(b));
             if (far.x < 1e5 && far.y < 1e5) {
                 for (int k = 0; k < 3; ++k) {
@@ -134,7 +136,7 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
         }
     });
     if (brute) return occ;
-    // Image cells for the rays, world cells for the pierce tests.
+    // Image cells for the rays (and pierce tests), world cells for pierce tests.
     occ.grid = ImageGrid(cam.width, cam.height, cell_size_for(cam, occ.items.size()));
     occ.cells.build(occ.grid.cells(), occ.items.size(), [&](size_t i, auto emit) {
         const OccItem& it = occ.items[i];
@@ -156,6 +158,12 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
             emit(cell);
         });
     }, threads);
+    // A world grid pays for itself when many drawn edges ask it for pierce
+    // candidates (a CAD model); with few (a smooth mesh's silhouette), the
+    // image grid's lists along each edge are cheaper than building it. Either
+    // way every triangle an edge pierces is among the candidates.
+    occ.has_space = drawn * 16 > occ.item_count();
+    if (!occ.has_space) return occ;
     const Bounds box = scene_bounds(scene);
     const dvec3 pad(1e-9 * diagonal);
     occ.space = Grid3(box.lo - pad, box.hi + pad, occ.item_count(), 2.0);

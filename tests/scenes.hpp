@@ -1,6 +1,7 @@
 // Hand-built scenes for the tests: boxes as welded mesh instances.
 #pragma once
 
+#include <cmath>
 #include <random>
 
 #include "linework/linework.hpp"
@@ -36,6 +37,36 @@ inline void add_box(lw::Scene& s, lw::dvec3 lo, lw::dvec3 hi, bool flip = false)
 inline lw::Camera look(lw::dvec3 eye, lw::dvec3 target, int w = 800, int h = 600, double fov = 45.0,
                        bool left = false, lw::dvec3 up = {0, 1, 0}) {
     return lw::make_camera(lw::make_frame(eye, target - eye, up, left), false, fov, 1.0, 1e-3, w, h);
+}
+
+// A UV sphere of nu x nv quads (two triangles each) as one instance.
+inline void add_sphere(lw::Scene& s, lw::dvec3 c, double r, int nu, int nv) {
+    lw::Instance inst;
+    inst.first_vertex = uint32_t(s.positions.size());
+    inst.first_triangle = uint32_t(s.triangles.size());
+    const uint32_t id = uint32_t(s.instances.size()), b = inst.first_vertex;
+    s.positions.push_back(c + lw::dvec3(0, r, 0));
+    for (int j = 1; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            const double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
+            s.positions.push_back(c + r * lw::dvec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
+        }
+    s.positions.push_back(c - lw::dvec3(0, r, 0));
+    const uint32_t last = uint32_t(s.positions.size()) - 1 - b;
+    auto ring = [&](int j, int i) { return uint32_t(1 + (j - 1) * nu + (i % nu)); };
+    auto tri = [&](uint32_t x, uint32_t y, uint32_t z) { s.triangles.push_back({{b + x, b + y, b + z}, id}); };
+    for (int i = 0; i < nu; ++i) {
+        tri(0, ring(1, i + 1), ring(1, i));
+        tri(last, ring(nv - 1, i), ring(nv - 1, i + 1));
+    }
+    for (int j = 1; j + 1 < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            tri(ring(j, i), ring(j, i + 1), ring(j + 1, i + 1));
+            tri(ring(j, i), ring(j + 1, i + 1), ring(j + 1, i));
+        }
+    inst.vertex_count = uint32_t(s.positions.size()) - b;
+    inst.triangle_count = uint32_t(s.triangles.size()) - inst.first_triangle;
+    s.instances.push_back(inst);
 }
 
 // A random field of boxes, some overlapping, some interpenetrating.

@@ -249,3 +249,28 @@ TEST(Render, SameLinesForEveryThreadCount) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Render, FastPathEqualsBruteForceOnASmoothMeshWithFewDrawnEdges) {
+    // Few drawn edges for many triangles: pierce candidates come from the
+    // image grid rather than the world grid; the lines must not change.
+    lw::Scene s;
+    lwtest::add_sphere(s, {0, 0, 0}, 1.0, 96, 48);
+    lwtest::add_box(s, {0.3, -0.4, -0.2}, {1.6, 0.2, 0.5});  // pushed into the sphere
+    lwtest::add_sphere(s, {-0.8, 0.9, -1.5}, 0.6, 64, 32);   // partly behind
+    lw::RenderOptions fast, brute;
+    fast.keep_hidden = brute.keep_hidden = true;
+    brute.brute = true;
+    const lw::Camera cam = look({2.5, 1.5, 4.0}, {0, 0, 0});
+    const lw::Drawing a = lw::render(s, cam, fast), b = lw::render(s, cam, brute);
+    ASSERT_EQ(a.lines.size(), b.lines.size());
+    for (size_t i = 0; i < a.lines.size(); ++i) {
+        EXPECT_EQ(a.lines[i].points, b.lines[i].points);
+        EXPECT_EQ(a.lines[i].visible, b.lines[i].visible);
+    }
+    EXPECT_GT(a.stats.pierces, 0u);
+    EXPECT_GT(a.lines.size(), 100u);
+}
+
+}  // namespace

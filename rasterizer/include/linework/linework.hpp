@@ -90,7 +90,7 @@ struct SceneCamera {
 
 // Everything the renderer needs of a glTF file, in world space.
 struct Scene {
-    std::vector<dvec3> positions;     // welded per instance
+    std::vector<dvec3> positions;     // welded per instance; each used by some triangle or line
     std::vector<Triangle> triangles;  // instance by instance
     std::vector<Segment> lines;
     std::vector<Instance> instances;
