@@ -33,7 +33,10 @@ bool clip_to_rect(dvec2 p, dvec2 q, dvec2 lo, dvec2 hi, double& t0, double& t1) 
 
 bool clip_edge(const Scene& scene, const Camera& cam, const Edge& edge, uint32_t id,
                double s_min, double pad, ClippedEdge& out) {
-    dvec3 A = scene.positions[edge.a], B = scene.positions[edge.b];
+    return clip_segment(cam, scene.positions[edge.a], scene.positions[edge.b], id, s_min, pad, out);
+}
+
+bool clip_segment(const Camera& cam, dvec3 A, dvec3 B, uint32_t id, double s_min, double pad, ClippedEdge& out) {
     double sA = view_distance(cam.frame, A), sB = view_distance(cam.frame, B);
     // Cut in 3-D at s = s_min: the part behind is not drawn.
     if (sA < s_min && sB < s_min) return false;

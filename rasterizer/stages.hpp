@@ -45,6 +45,11 @@ struct ClippedEdge {
 bool clip_edge(const Scene& scene, const Camera& cam, const Edge& edge, uint32_t id,
                double s_min, double pad, ClippedEdge& out);
 
+// The same for any segment A-B.
+bool clip_segment(const Camera& cam, dvec3 A, dvec3 B, uint32_t id, double s_min, double pad, ClippedEdge& out);
+// Edge id of outline segments that are no edge (an occluder's cut by s = 0).
+inline constexpr uint32_t kNoEdge = 0xffffffffu;
+
 // The 3-D point at 2-D parameter tau of pa->pb (perspective is projective:
 // tau is not the 3-D parameter).
 dvec3 point_at(const Camera& cam, const ClippedEdge& e, double tau);
