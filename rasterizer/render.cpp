@@ -178,6 +178,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         st.crossings += chunk_counts[c].crossings;
         st.crossings_behind += chunk_counts[c].crossings_behind;
         st.pierces += chunk_counts[c].pierces;
+        st.band_cuts += chunk_counts[c].band_cuts;
         st.rays += chunk_stats[c].rays;
         st.pieces += chunk_stats[c].pieces;
     }

@@ -64,6 +64,59 @@ double segment_pierce(dvec3 A, dvec3 B, dvec3 Q1, dvec3 Q2, dvec3 Q3) {
 }  // namespace lw
 
 namespace lw {
+namespace {
+
+// 3-D parameter t on A->B to 2-D tau on pa->pb: tau = t sB / ((1 - t) sA + t sB).
+double tau_of(const Camera& cam, const ClippedEdge& e, double t) {
+    return cam.orthographic ? t : t * e.sB / ((1.0 - t) * e.sA + t * e.sB);
+}
+
+// How far in front of P, along P's ray (conv. 5), the plane of the occluder
+// lies: (1 - lambda)|d|, negative when the plane is behind P.
+double gap_in_front(const Camera& cam, const OccItem& it, dvec3 P) {
+    const Frame& f = cam.frame;
+    const dvec3 R = cam.orthographic ? P - view_distance(f, P) * f.t_hat : f.C;
+    const dvec3 d = P - R;
+    const double lambda = glm::dot(it.Q1 - R, it.n) / glm::dot(d, it.n);
+    return (1.0 - lambda) * glm::length(d);
+}
+
+// conv. 5: a face met within near_touch of P does not hide P, so past the
+// point t_c where the edge crosses the occluder's plane P stays visible until
+// the face is near_touch in front of it. At a grazing angle that is far from
+// t_c: cut the edge there too. Only the slab within near_touch of the plane
+// can hold that point, and only if the occluder is there in the image.
+void touch_band_splits(const Camera& cam, const ClippedEdge& e, const OccItem& it, dvec3 Q2, dvec3 Q3, double tol,
+                       double t_c, std::vector<double>& taus, SplitCounts& counts) {
+    const double h0 = glm::dot(e.A - it.Q1, it.n), h1 = glm::dot(e.B - it.Q1, it.n);
+    const double w = tol * glm::length(it.n) / std::abs(h1 - h0);  // the slab's half width in t
+    const double t_lo = std::max(0.0, t_c - w), t_hi = std::min(1.0, t_c + w);
+    auto outside = [&](double t, int k) {
+        const dvec3 P = e.A + (e.B - e.A) * t;
+        const Frame& f = cam.frame;
+        const dvec3 R = cam.orthographic ? P - view_distance(f, P) * f.t_hat : f.C;
+        const RayHit r = ray_triangle_within(R, P - R, it.Q1, Q2, Q3, it.n, -HUGE_VAL, HUGE_VAL);
+        const double a[3] = {r.alpha1, r.alpha2, r.alpha3};
+        return a[k] < -1e-9;
+    };
+    for (int k = 0; k < 3; ++k)  // the ray's hit runs along a line in the plane: outside at both ends is outside
+        if (outside(t_lo, k) && outside(t_hi, k)) return;
+    for (double t_end : {t_lo, t_hi}) {
+        if (!(gap_in_front(cam, it, e.A + (e.B - e.A) * t_end) >= tol)) continue;  // no band edge on this side
+        double lo = t_c, hi = t_end;  // gap - tol < 0 at lo, >= 0 at hi
+        for (int i = 0; i < 60; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            (gap_in_front(cam, it, e.A + (e.B - e.A) * mid) >= tol ? hi : lo) = mid;
+        }
+        const double tau = tau_of(cam, e, hi);
+        if (tau > e.tau0 && tau < e.tau1) {
+            taus.push_back(tau);
+            ++counts.band_cuts;
+        }
+    }
+}
+
+}  // namespace
 
 Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool brute) {
     Outlines o;
@@ -134,7 +187,9 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
     // Points where the edge pierces a triangle in 3-D.
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
-    const float s_lo = float_below(std::min(e.sA, e.sB)), s_hi = float_above(std::max(e.sA, e.sB));
+    // Depth range of the edge, widened by the touch tolerance (see touch_band_splits).
+    const float s_lo = float_below(std::min(e.sA, e.sB) - occ.near_touch);
+    const float s_hi = float_above(std::max(e.sA, e.sB) + occ.near_touch);
     for_occluders_along(occ, e.A, e.B, P1, P2, scratch.seen_tris, [&](const OccItem& it) {
         if (it.s_hi < s_lo || it.s_lo > s_hi) return;  // no common depth: cannot meet
         if (it.box_misses(box_lo, box_hi)) return;      // no common image box: cannot meet
@@ -142,14 +197,17 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
         const Triangle& T = scene.triangles[it.tri];
         const RayHit h = ray_triangle_within(e.A, e.B - e.A, it.Q1, scene.positions[T.v[1]],
                                              scene.positions[T.v[2]], it.n, 0.0, 1.0);
-        if (!h.hit) return;
         const double lam = h.lambda;
-        // 3-D parameter to 2-D: tau = t sB / ((1 - t) sA + t sB).
-        const double tau = cam.orthographic ? lam : lam * e.sB / ((1.0 - lam) * e.sA + lam * e.sB);
-        if (tau > e.tau0 && tau < e.tau1) {
-            taus.push_back(tau);
-            ++counts.pierces;
+        if (!(lam > 0.0 && lam < 1.0)) return;  // the edge does not cross T's plane
+        if (h.hit) {
+            const double tau = tau_of(cam, e, lam);
+            if (tau > e.tau0 && tau < e.tau1) {
+                taus.push_back(tau);
+                ++counts.pierces;
+            }
         }
+        touch_band_splits(cam, e, it, scene.positions[T.v[1]], scene.positions[T.v[2]], occ.near_touch, lam, taus,
+                          counts);
     });
     std::sort(taus.begin(), taus.end());
     taus.erase(std::unique(taus.begin(), taus.end()), taus.end());

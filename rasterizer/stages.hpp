@@ -194,7 +194,7 @@ struct SplitScratch {
     std::vector<double> betas, taus;
 };
 struct SplitCounts {
-    size_t crossings = 0, crossings_behind = 0, pierces = 0;
+    size_t crossings = 0, crossings_behind = 0, pierces = 0, band_cuts = 0;
 };
 
 // The sorted, distinct parameters tau (on pa->pb) where drawn edge e is cut,

@@ -214,6 +214,7 @@ struct RenderStats {
     size_t by_kind[7] = {};
     size_t outline_edges = 0, crossings = 0, pierces = 0, pieces = 0, rays = 0;
     size_t crossings_behind = 0;  // crossings with an outline behind the edge: no cut needed
+    size_t band_cuts = 0;         // cuts where a face passing in front reaches the touch tolerance
     size_t polylines = 0, points = 0;
     double seconds_edges = 0, seconds_clip = 0, seconds_index = 0,
            seconds_split_visibility = 0;  // split, rays and merge run together per edge
