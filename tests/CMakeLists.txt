@@ -14,3 +14,14 @@ gtest_discover_tests(linework_tests DISCOVERY_TIMEOUT 60)
 
 # Golden files: byte-for-byte, and the same for 1 and 4 threads.
 add_test(NAME golden COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:linework>)
+
+# An independent implementation of CONVENTIONS.md (tools/oracle.py: dense
+# sampling instead of exact splitting) scores our JSON on random scenes and
+# on the saved scenes where the two once disagreed.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME oracle_random COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_oracle.py
+           --scenes 40 --seed 7 --linework $<TARGET_FILE:linework>)
+  add_test(NAME oracle_saved COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_oracle.py
+           --saved ${CMAKE_SOURCE_DIR}/tests/oracle_scenes --linework $<TARGET_FILE:linework>)
+endif()

@@ -136,10 +136,12 @@ TEST(Render, InterpenetratingBoxesSplitWhereTheEdgePierces) {
     // The thin box's edge y = z = 0.75 leaves the big box through x = 2.
     const dvec2 exit = glm_pixel(eye, target, 45, 800, 600, {2, 0.75, 0.75});
     const dvec2 end = glm_pixel(eye, target, 45, 800, 600, {3, 0.75, 0.75});
+    // It shows from a hair inside: a face within 1e-5 of the scene diagonal
+    // in front of a point does not hide it (conv. 5), here 0.01 px.
     bool found = false;
     for (const lw::Polyline& p : d.lines)
-        if ((near_pt(p.points[0], exit) && near_pt(p.points[1], end)) ||
-            (near_pt(p.points[1], exit) && near_pt(p.points[0], end)))
+        if ((near_pt(p.points[0], exit, 0.05) && near_pt(p.points[1], end)) ||
+            (near_pt(p.points[1], exit, 0.05) && near_pt(p.points[0], end)))
             found = p.visible;
     EXPECT_TRUE(found);
     // Nothing of the thin box is drawn left of x = 2's image.
