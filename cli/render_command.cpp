@@ -1,0 +1,191 @@
+// linework render INPUT -o OUT.svg [-o OUT.png ...] [--json OUT.json] [options]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "linework/linework.hpp"
+
+namespace {
+
+using lwcli::UsageError;
+
+// "X,Y,Z" -> dvec3, finite.
+lw::dvec3 parse_vec3(const std::string& flag, const std::string& text) {
+    double v[3];
+    char tail;
+    if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3 ||
+        !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+        throw UsageError(flag + " wants three finite numbers X,Y,Z, not '" + text + "'");
+    return {v[0], v[1], v[2]};
+}
+
+// "WxH" -> positive width and height.
+void parse_size(const std::string& text, int& w, int& h) {
+    char tail;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+        throw UsageError("--size wants WxH with 1 <= W, H <= 16384, not '" + text + "'");
+}
+
+std::string extension(const std::string& path) {
+    const auto dot = path.find_last_of('.');
+    const auto slash = path.find_last_of('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string e = path.substr(dot + 1);
+    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+struct RenderArgs {
+    std::string input, json, size, eye, target, up, edges = "feature", hidden = "none", background = "white";
+    std::vector<std::string> outputs;
+    double fov = 0, ortho = 0, near = 0, crease = 30, stroke = 1.5;
+    int camera = 0, threads = 0, stage = 4;
+    bool left_handed = false, brute = false, stats = false;
+};
+
+void print_stats(const lw::RenderStats& s, double load_s, double write_s) {
+    std::fprintf(stderr,
+                 "load        %8.3f s  triangles %zu, welded vertices %zu\n"
+                 "edges       %8.3f s  edges %zu (boundary %zu, nonmanifold %zu, silhouette %zu, crease %zu,"
+                 " line %zu, wire %zu), T-junction/crack pairs %zu, drawn %zu\n"
+                 "clip        %8.3f s  drawn edges in view %zu, outline edges %zu\n"
+                 "index       %8.3f s  occluder and outline grids\n"
+                 "split+rays  %8.3f s  crossings %zu (and %zu behind, not cut), pierces %zu, touch cuts %zu, pieces %zu, rays %zu\n"
+                 "output      %8.3f s  polylines %zu, points %zu\n",
+                 load_s, s.triangles, s.vertices, s.seconds_edges, s.edges, s.by_kind[0], s.by_kind[1],
+                 s.by_kind[2], s.by_kind[3], s.by_kind[4], s.by_kind[6], s.paired_tjunctions, s.drawn_edges, s.seconds_clip,
+                 s.drawn_in_view, s.outline_edges, s.seconds_index, s.seconds_split_visibility, s.crossings,
+                 s.crossings_behind, s.pierces, s.band_cuts, s.pieces, s.rays,
+                 write_s, s.polylines, s.points);
+}
+
+int run_render(const RenderArgs& a, const CLI::App& cmd) {
+    using Clock = std::chrono::steady_clock;
+    auto given = [&](const char* name) { return cmd.count(name) > 0; };
+    // Everything the user typed is checked before any work starts.
+    lw::ViewRequest view;
+    if (given("--size")) {
+        int w, h;
+        parse_size(a.size, w, h);
+        view.width = w;
+        view.height = h;
+    }
+    if (given("--eye")) view.eye = parse_vec3("--eye", a.eye);
+    if (given("--target")) view.target = parse_vec3("--target", a.target);
+    if (given("--up")) view.up = parse_vec3("--up", a.up);
+    if (given("--fov")) view.fov_deg = a.fov;
+    if (given("--ortho")) view.ortho = a.ortho;
+    if (given("--near")) view.near = a.near;
+    if (given("--camera")) view.camera = a.camera;
+    view.left_handed = a.left_handed;
+    if (given("--fov") && given("--ortho")) throw UsageError("--fov and --ortho exclude each other");
+    if (a.outputs.empty() && a.json.empty()) throw UsageError("nothing to write: give -o OUT.svg|OUT.png or --json OUT.json");
+    for (const std::string& o : a.outputs)
+        if (extension(o) != "svg" && extension(o) != "png")
+            throw UsageError("-o " + o + ": cannot tell the format (use a .svg or .png name)");
+    lw::Style style;
+    style.stroke_px = a.stroke;
+    style.hidden_stroke_px = a.stroke * (2.0 / 3.0);
+    style.hidden_dash = {4.0 * style.hidden_stroke_px, 3.0 * style.hidden_stroke_px};
+    if (a.background == "none") style.background.reset();
+    else {
+        try {
+            style.background = lw::parse_color(a.background);
+        } catch (const lw::Error& e) {
+            throw UsageError(std::string("--background: ") + e.what());
+        }
+    }
+    lw::RenderOptions opt;
+    opt.all_edges = a.edges == "all";
+    opt.crease_deg = a.crease;
+    opt.keep_hidden = a.hidden == "dashed";
+    opt.brute = a.brute;
+    opt.threads = a.threads;
+    opt.stage = a.stage;
+
+    auto t0 = Clock::now();
+    const lw::Scene scene = lw::load_gltf(a.input);
+    const double load_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    for (const std::string& n : scene.notes) std::cerr << "linework: note: " << n << "\n";
+    std::vector<std::string> notes;
+    const lw::Camera cam = lw::choose_camera(scene, view, &notes);
+    for (const std::string& n : notes) std::cerr << "linework: note: " << n << "\n";
+    // A progress line for long renders, only when stderr is a terminal.
+    const auto started = Clock::now();
+    bool progress_shown = false;
+    if (isatty(STDERR_FILENO))
+        opt.progress = [&, last = started](size_t done, size_t total) mutable {
+            const auto now = Clock::now();
+            if (now - started < std::chrono::seconds(1) || now - last < std::chrono::milliseconds(200)) return;
+            last = now;
+            progress_shown = true;
+            std::fprintf(stderr, "\rlinework: hidden lines %zu/%zu edges (%.0f%%)", done, total, 100.0 * double(done) / double(total));
+        };
+    const lw::Drawing drawing = lw::render(scene, cam, opt);
+    if (progress_shown) std::fprintf(stderr, "\r\033[K");
+
+    t0 = Clock::now();
+    // Every output is made in memory first, then each written atomically.
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const std::string& o : a.outputs) {
+        if (extension(o) == "svg") files.emplace_back(o, lw::svg_document(drawing, style));
+        else {
+            const std::vector<uint8_t> png = lw::png_image(drawing, style);
+            files.emplace_back(o, std::string(png.begin(), png.end()));
+        }
+    }
+    if (!a.json.empty()) files.emplace_back(a.json, lw::json_document(drawing));
+    for (const auto& [path, bytes] : files) lw::write_file_atomic(path, bytes);
+    const double write_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (a.stats) print_stats(drawing.stats, load_s, write_s);
+    return 0;
+}
+
+void add_render_options(CLI::App& r, RenderArgs& a) {
+    r.add_option("input", a.input, "glTF file (.gltf or .glb)")->required();
+    r.add_option("-o,--output", a.outputs, "output drawing, .svg or .png (repeatable)");
+    r.add_option("--json", a.json, "write the drawing's lines as JSON (CONVENTIONS.md section 6)");
+    r.add_option("--size", a.size, "image size WxH in pixels (default: camera aspect x 768, else 1024x768)");
+    r.add_option("--eye", a.eye, "camera position X,Y,Z (default: the file's camera, else a 3/4 view)");
+    r.add_option("--target", a.target, "point looked at X,Y,Z (default: bounding-box centre)");
+    r.add_option("--up", a.up, "up hint X,Y,Z (default 0,1,0)");
+    r.add_option("--fov", a.fov, "vertical field of view in degrees (default 45)")->check(CLI::Range(1e-6, 179.999));
+    r.add_option("--ortho", a.ortho, "orthographic camera with this half-height (scene units)")
+        ->check(CLI::PositiveNumber);
+    r.add_option("--camera", a.camera, "use the N-th camera of the file (from 0)")->check(CLI::NonNegativeNumber);
+    r.add_option("--near", a.near, "near distance (default: camera znear, else 1e-4 of the scene diagonal)")
+        ->check(CLI::PositiveNumber);
+    r.add_flag("--left-handed", a.left_handed, "left-handed frame: e3 = +t (same picture, d changes sign)");
+    r.add_option("--edges", a.edges, "feature (default) or all (also wire edges)")
+        ->check(CLI::IsMember({"feature", "all"}));
+    r.add_option("--crease", a.crease, "crease angle in degrees (default 30)")->check(CLI::Range(0.0, 180.0));
+    r.add_option("--hidden", a.hidden, "none (default) or dashed")->check(CLI::IsMember({"none", "dashed"}));
+    r.add_option("--stroke", a.stroke, "stroke width in pixels (default 1.5)")->check(CLI::Range(0.01, 100.0));
+    r.add_option("--background", a.background, "background colour (#rrggbb, a name) or none (default white)");
+    r.add_flag("--brute", a.brute, "reference path: test every pair, no grids (slow)");
+    r.add_option("--threads", a.threads, "worker threads (default 0: all cores); output is the same for any N")
+        ->check(CLI::Range(0, 256));
+    r.add_option("--stage", a.stage,
+                 "stop after stage N: 1 frame and vertex projection (no lines), 2 projected edges without\n"
+                 "hidden-line removal, 3 split pieces, 4 visibility (default)")
+        ->check(CLI::Range(1, 4));
+    r.add_flag("--stats", a.stats, "print per-stage times and counts on stderr");
+}
+
+}  // namespace
+
+lwcli::Command lwcli::add_render_command(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* render = app.add_subcommand("render", "draw a glTF file with hidden lines removed");
+    add_render_options(*render, *args);
+    return {render, [args, render] { return run_render(*args, *render); }};
+}
