@@ -13,24 +13,22 @@ engine=$root/../shared/corpus/models/2CylinderEngine-glTF-Binary/2CylinderEngine
 engine_cam="--size 1024x1024 --eye 1435.813,1032.394,1429.812 --target 0,-44.465,-6 --up -0.33129,0.88345,-0.33129 --fov 18.0107"
 knot_cam="--size 1024x1024 --eye 3.8099,-4.7894,4.2259 --target 0.14739,0,0 --up -0.34865,0.45593,0.81888 --fov 30"
 
-# median wall seconds of `runs` runs of a command; peak RSS of the last in $peak_kb
+# "median-wall-seconds peak-kB" of `runs` runs of a command
 median() {
-  local times=() t
+  local t
   for _ in $(seq "$runs"); do
-    t=$( { /usr/bin/time -f "%e %M" "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1 )
-    times+=("${t% *}"); peak_kb=${t#* }
-  done
-  printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'
+    /usr/bin/time -o "$work/time" -f "%e %M" "$@" >/dev/null 2>&1
+    cat "$work/time"
+  done | sort -g | awk '{a[NR]=$1; m = $2 > m ? $2 : m} END {print a[int((NR+1)/2)], m}'
 }
 
 row() {  # name input camera
   local name=$1 input=$2; shift 2
-  local full load
-  full=$(median "$lw" render "$input" "$@" -o "$work/out.svg" -o "$work/out.png")
-  local full_kb=$peak_kb
-  load=$(median "$lw" render "$input" "$@" --stage 1 --json "$work/out.json")
+  local full load full_kb
+  read -r full full_kb < <(median "$lw" render "$input" "$@" -o "$work/out.svg" -o "$work/out.png")
+  read -r load _ < <(median "$lw" render "$input" "$@" --stage 1 --json "$work/out.json")
   printf '| %-22s | %8s s | %8s s | %6.1fx | %7d MiB |\n' "$name" "$full" "$load" \
-    "$(echo "$full / $load" | bc -l)" "$((full_kb / 1024))"
+    "$(awk -v a="$full" -v b="$load" 'BEGIN {print a / b}')" "$((full_kb / 1024))"
 }
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%F)"

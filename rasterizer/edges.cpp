@@ -162,7 +162,7 @@ EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bo
         }
 
     // T-junction and crack edges take the kind a shared edge would (conv. 4).
-    const std::vector<uint32_t> partner = tjunction_partners(scene, boundary);
+    const std::vector<uint32_t> partner = tjunction_partners(scene, boundary, threads);
     std::vector<uint32_t> extra_incident(out.edges.size(), std::numeric_limits<uint32_t>::max());
     for (size_t i = 0; i < boundary.size(); ++i) {
         if (partner[i] == std::numeric_limits<uint32_t>::max()) continue;

@@ -91,7 +91,7 @@ struct BoundaryEdge {
     uint32_t a, b, tri;
 };
 // For each edge, the triangle it is paired with (conv. 4), or UINT32_MAX.
-std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<BoundaryEdge>& edges);
+std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<BoundaryEdge>& edges, int threads = 1);
 }  // namespace lw
 
 #include "grid.hpp"

@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <glm/geometric.hpp>
 
 #include "grid.hpp"
+#include "parallel.hpp"
 #include "stages.hpp"
 
 namespace lw {
@@ -49,33 +51,34 @@ Grid3 build_grid(const Scene& scene, const Instance& inst, const Bounds& box) {
 
 }  // namespace
 
-std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<BoundaryEdge>& edges) {
+std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<BoundaryEdge>& edges, int threads) {
     constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-    std::vector<uint32_t> partner(edges.size(), kNone);
-    // Boundary edges grouped by instance, in edge order.
-    std::vector<uint32_t> order(edges.size());
-    for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-    auto inst_of = [&](uint32_t e) { return scene.triangles[edges[e].tri].instance; };
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return inst_of(x) < inst_of(y); });
-    SeenStamps seen;
-    for (size_t lo = 0; lo < order.size();) {
-        size_t hi = lo;
-        const uint32_t ii = inst_of(order[lo]);
-        while (hi < order.size() && inst_of(order[hi]) == ii) ++hi;
+    // A grid and a tolerance for every instance that has boundary edges.
+    struct Near {
+        Grid3 grid;
+        double tol = 0;
+    };
+    std::vector<std::unique_ptr<Near>> near(scene.instances.size());
+    for (const BoundaryEdge& be : edges) {
+        const uint32_t ii = scene.triangles[be.tri].instance;
+        if (near[ii]) continue;
         const Instance& inst = scene.instances[ii];
         const Bounds box = instance_bounds(scene, inst);
-        const double tol = 1e-4 * box.diagonal();  // contact tolerance (conv. 4)
-        const Grid3 grid = build_grid(scene, inst, box);
-        seen.reset(inst.triangle_count);
+        near[ii] = std::make_unique<Near>(Near{build_grid(scene, inst, box), 1e-4 * box.diagonal()});  // conv. 4
+    }
+    // Each edge's nearest other triangle within the tolerance, in parallel. A
+    // triangle met in several cells is measured again: the minimum is the same.
+    std::vector<uint32_t> partner(edges.size(), kNone);
+    parallel_chunks(edges.size(), threads, 1024, [&](int, size_t, size_t lo, size_t hi) {
         for (size_t k = lo; k < hi; ++k) {
-            const BoundaryEdge& be = edges[order[k]];
+            const BoundaryEdge& be = edges[k];
+            const Instance& inst = scene.instances[scene.triangles[be.tri].instance];
+            const Near& nr = *near[scene.triangles[be.tri].instance];
             const dvec3 M = 0.5 * (scene.positions[be.a] + scene.positions[be.b]);  // midpoint of AB
-            double best = tol * tol;
+            double best = nr.tol * nr.tol;
             uint32_t best_tri = kNone;
-            seen.next_query();
-            grid.for_box(M - dvec3(tol), M + dvec3(tol), [&](size_t c) {
-                for (const uint32_t* it = grid.cells.begin(c); it != grid.cells.end(c); ++it) {
-                    if (!seen.first_visit(*it)) continue;
+            nr.grid.for_box(M - dvec3(nr.tol), M + dvec3(nr.tol), [&](size_t c) {
+                for (const uint32_t* it = nr.grid.cells.begin(c); it != nr.grid.cells.end(c); ++it) {
                     const uint32_t tri = inst.first_triangle + *it;
                     if (tri == be.tri) continue;  // T is not ABC itself
                     const Triangle& T = scene.triangles[tri];
@@ -85,10 +88,9 @@ std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<B
                     if (d2 < best || (d2 == best && tri < best_tri)) { best = d2; best_tri = tri; }
                 }
             });
-            partner[order[k]] = best_tri;
+            partner[k] = best_tri;
         }
-        lo = hi;
-    }
+    });
     return partner;
 }
 
