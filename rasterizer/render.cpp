@@ -91,8 +91,10 @@ void all_pieces(const EdgeSet& edges, const ClippedEdge& e, const std::vector<do
                        edges.edges[e.edge].kind, e.edge});
 }
 
-void finish_stats(const EdgeSet& edges, size_t drawn_in_view, size_t outline_edges, Drawing& d) {
+void finish_stats(const EdgeSet& edges, size_t drawn_in_view, size_t outline_edges, const Scene& scene, Drawing& d) {
     RenderStats& st = d.stats;
+    st.triangles = scene.triangles.size();
+    st.vertices = scene.positions.size();
     st.edges = edges.edges.size();
     for (const Edge& e : edges.edges) {
         ++st.by_kind[size_t(e.kind)];
@@ -105,45 +107,10 @@ void finish_stats(const EdgeSet& edges, size_t drawn_in_view, size_t outline_edg
     for (const Polyline& p : d.lines) st.points += p.points.size();
 }
 
-}  // namespace
-
-Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) {
-    Drawing d;
-    d.camera = cam;
-    RenderStats& st = d.stats;
-    const double diagonal = scene_bounds(scene).diagonal();
-    st.triangles = scene.triangles.size();
-    st.vertices = scene.positions.size();
-
-    auto t0 = Clock::now();
-    if (opt.stage <= 1) {  // frame and projection of every vertex (problems 1, 2)
-        std::vector<dvec2> pixels(scene.positions.size());
-        for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = to_pixel(cam, scene.positions[i]);
-        st.seconds_clip = since(t0);
-        return d;
-    }
-    const EdgeSet edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges, opt.threads);  // stage 3: edges
-    st.seconds_edges = since(t0);
-
-    t0 = Clock::now();
-    std::vector<ClippedEdge> drawn, outline_segs;
-    clip_all(scene, cam, edges, diagonal, drawn, outline_segs);  // stage 4: clip
-    st.seconds_clip = since(t0);
-    if (opt.stage == 2) {  // every drawn edge, projected and clipped, no hidden-line removal
-        for (const ClippedEdge& e : drawn)
-            d.lines.push_back({{e.pa + e.tau0 * (e.pb - e.pa), e.pa + e.tau1 * (e.pb - e.pa)}, true,
-                               edges.edges[e.edge].kind, e.edge});
-        finish_stats(edges, drawn.size(), 0, d);
-        return d;
-    }
-
-    t0 = Clock::now();
-    const Outlines outlines = index_outlines(std::move(outline_segs), cam, opt.brute);
-    const Occluders occ = build_occluders(scene, cam, diagonal, opt.brute, opt.threads, drawn.size());
-    st.seconds_index = since(t0);
-
-    // Stages 5-7 edge by edge, in chunks; chunk results joined in edge order.
-    t0 = Clock::now();
+// Stages 5-7 edge by edge, in fixed chunks on all workers; the chunks'
+// results are joined in edge order, so the lines never depend on the thread count.
+void split_and_test(const Scene& scene, const Camera& cam, const EdgeSet& edges, const std::vector<ClippedEdge>& drawn,
+                    const Outlines& outlines, const Occluders& occ, const RenderOptions& opt, Drawing& d) {
     const int workers = worker_count(opt.threads);
     std::vector<SplitScratch> scratch(static_cast<size_t>(workers));
     for (SplitScratch& s : scratch) {
@@ -159,12 +126,9 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     parallel_chunks(drawn.size(), workers, kChunk, [&](int w, size_t c, size_t lo, size_t hi) {
         SplitScratch& s = scratch[size_t(w)];
         for (size_t i = lo; i < hi; ++i) {
-            split_edge(scene, cam, edges, drawn[i], outlines, occ, s, s.taus, chunk_counts[c]);  // stage 5: split
-            if (opt.stage == 3) {
-                all_pieces(edges, drawn[i], s.taus, chunk_lines[c]);
-                continue;
-            }
-            visible_runs(edges, cam, drawn[i], occ, s.taus, opt.keep_hidden, chunk_lines[c], chunk_stats[c]);  // 6, 7
+            split_edge(scene, cam, edges, drawn[i], outlines, occ, s, s.taus, chunk_counts[c]);  // 5: split
+            if (opt.stage == 3) all_pieces(edges, drawn[i], s.taus, chunk_lines[c]);
+            else visible_runs(edges, cam, drawn[i], occ, s.taus, opt.keep_hidden, chunk_lines[c], chunk_stats[c]);  // 6, 7
         }
         if (opt.progress) {
             const std::lock_guard<std::mutex> hold(progress_lock);
@@ -172,6 +136,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
             opt.progress(done, drawn.size());
         }
     });
+    RenderStats& st = d.stats;
     for (size_t c = 0; c < chunk_lines.size(); ++c) {
         d.lines.insert(d.lines.end(), std::make_move_iterator(chunk_lines[c].begin()),
                        std::make_move_iterator(chunk_lines[c].end()));
@@ -182,9 +147,50 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         st.rays += chunk_stats[c].rays;
         st.pieces += chunk_stats[c].pieces;
     }
-    st.seconds_split_visibility = since(t0);
+}
 
-    finish_stats(edges, drawn.size(), outlines.segs.size(), d);
+// Stage 1 seen alone: the frame and every vertex's projection (problems 1, 2), no lines.
+void project_only(const Scene& scene, const Camera& cam) {
+    std::vector<dvec2> pixels(scene.positions.size());
+    for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = to_pixel(cam, scene.positions[i]);
+}
+
+// Stage 2 seen alone: every drawn edge, projected and clipped, no hidden-line removal.
+void unsplit(const EdgeSet& edges, const std::vector<ClippedEdge>& drawn, Drawing& d) {
+    for (const ClippedEdge& e : drawn)
+        d.lines.push_back({{e.pa + e.tau0 * (e.pb - e.pa), e.pa + e.tau1 * (e.pb - e.pa)}, true,
+                           edges.edges[e.edge].kind, e.edge});
+}
+
+}  // namespace
+
+// The pipeline. Each line is a stage; `timed` records its seconds for --stats.
+Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) {
+    Drawing d{cam, {}, {}};
+    const double diagonal = scene_bounds(scene).diagonal();
+    auto timed = [](double& seconds, auto&& stage) { const auto t0 = Clock::now(); stage(); seconds = since(t0); };
+    if (opt.stage <= 1) {  // 1-2: frame and projection only
+        timed(d.stats.seconds_clip, [&] { project_only(scene, cam); });
+        finish_stats({}, 0, 0, scene, d);
+        return d;
+    }
+    EdgeSet edges;
+    timed(d.stats.seconds_edges, [&] { edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges, opt.threads); });  // 3: edges
+    std::vector<ClippedEdge> drawn, outline_segs;
+    timed(d.stats.seconds_clip, [&] { clip_all(scene, cam, edges, diagonal, drawn, outline_segs); });  // 4: clip
+    if (opt.stage == 2) {  // no hidden-line removal
+        unsplit(edges, drawn, d);
+        finish_stats(edges, drawn.size(), 0, scene, d);
+        return d;
+    }
+    Outlines outlines;
+    Occluders occ;
+    timed(d.stats.seconds_index, [&] {
+        outlines = index_outlines(std::move(outline_segs), cam, opt.brute);                          // what cuts edges
+        occ = build_occluders(scene, cam, diagonal, opt.brute, opt.threads, drawn.size());           // what hides them
+    });
+    timed(d.stats.seconds_split_visibility, [&] { split_and_test(scene, cam, edges, drawn, outlines, occ, opt, d); });  // 5-7
+    finish_stats(edges, drawn.size(), outlines.segs.size(), scene, d);
     return d;
 }
 
