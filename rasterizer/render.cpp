@@ -126,9 +126,9 @@ void split_and_test(const Scene& scene, const Camera& cam, const EdgeSet& edges,
     parallel_chunks(drawn.size(), workers, kChunk, [&](int w, size_t c, size_t lo, size_t hi) {
         SplitScratch& s = scratch[size_t(w)];
         for (size_t i = lo; i < hi; ++i) {
-            split_edge(scene, cam, edges, drawn[i], outlines, occ, s, s.taus, chunk_counts[c]);  // 5: split
-            if (opt.stage == 3) all_pieces(edges, drawn[i], s.taus, chunk_lines[c]);
-            else visible_runs(edges, cam, drawn[i], occ, s.taus, opt.keep_hidden, chunk_lines[c], chunk_stats[c]);  // 6, 7
+            split_edge(scene, cam, edges, drawn[i], outlines, occ, s, s.taus, chunk_counts[c]);  // split (problem 3)
+            if (opt.stage == 3) all_pieces(edges, drawn[i], s.taus, chunk_lines[c]);  // --stage 3: the pieces
+            else visible_runs(edges, cam, drawn[i], occ, s.taus, opt.keep_hidden, chunk_lines[c], chunk_stats[c]);  // rays (problem 4), merge
         }
         if (opt.progress) {
             const std::lock_guard<std::mutex> hold(progress_lock);
@@ -169,16 +169,16 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     Drawing d{cam, {}, {}};
     const double diagonal = scene_bounds(scene).diagonal();
     auto timed = [](double& seconds, auto&& stage) { const auto t0 = Clock::now(); stage(); seconds = since(t0); };
-    if (opt.stage <= 1) {  // 1-2: frame and projection only
+    if (opt.stage <= 1) {  // --stage 1: frame and projection only
         timed(d.stats.seconds_clip, [&] { project_only(scene, cam); });
         finish_stats({}, 0, 0, scene, d);
         return d;
     }
     EdgeSet edges;
-    timed(d.stats.seconds_edges, [&] { edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges, opt.threads); });  // 3: edges
+    timed(d.stats.seconds_edges, [&] { edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges, opt.threads); });  // edges
     std::vector<ClippedEdge> drawn, outline_segs;
-    timed(d.stats.seconds_clip, [&] { clip_all(scene, cam, edges, diagonal, drawn, outline_segs); });  // 4: clip
-    if (opt.stage == 2) {  // no hidden-line removal
+    timed(d.stats.seconds_clip, [&] { clip_all(scene, cam, edges, diagonal, drawn, outline_segs); });  // clip
+    if (opt.stage == 2) {  // --stage 2: no hidden-line removal
         unsplit(edges, drawn, d);
         finish_stats(edges, drawn.size(), 0, scene, d);
         return d;
@@ -189,7 +189,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         outlines = index_outlines(std::move(outline_segs), cam, opt.brute);                          // what cuts edges
         occ = build_occluders(scene, cam, diagonal, opt.brute, opt.threads, drawn.size());           // what hides them
     });
-    timed(d.stats.seconds_split_visibility, [&] { split_and_test(scene, cam, edges, drawn, outlines, occ, opt, d); });  // 5-7
+    timed(d.stats.seconds_split_visibility, [&] { split_and_test(scene, cam, edges, drawn, outlines, occ, opt, d); });  // split, visibility, merge
     finish_stats(edges, drawn.size(), outlines.segs.size(), scene, d);
     return d;
 }
