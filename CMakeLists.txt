@@ -39,6 +39,7 @@ target_compile_options(rasterizer PRIVATE -Wall -Wextra)
 file(GLOB LW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(linework ${LW_CLI_SOURCES})
 target_link_libraries(linework PRIVATE rasterizer CLI11::CLI11)
+target_include_directories(linework PRIVATE rasterizer)  # explain.hpp, an internal header
 target_compile_options(linework PRIVATE -Wall -Wextra)
 
 # --- tests ----------------------------------------------------------------

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
     // One line a subcommand.
     std::vector<lwcli::Command> commands;
     commands.push_back(lwcli::add_render_command(app));
+    commands.push_back(lwcli::add_diff_command(app));
+    commands.push_back(lwcli::add_explain_command(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

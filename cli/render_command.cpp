@@ -47,6 +47,7 @@ std::string extension(const std::string& path) {
 struct RenderArgs {
     std::string input, json, size, eye, target, up, edges = "feature", hidden = "none", background = "white";
     std::vector<std::string> outputs;
+    std::string annotate;  // --annotate: overlay layers ("" with the flag: all)
     double fov = 0, ortho = 0, near = 0, crease = 30, stroke = 1.5;
     int camera = 0, threads = 0, stage = 4;
     bool left_handed = false, brute = false, stats = false;
@@ -111,6 +112,14 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
     opt.brute = a.brute;
     opt.threads = a.threads;
     opt.stage = a.stage;
+    lw::AnnotateLayers layers;
+    if (given("--annotate")) {
+        try {
+            layers = lw::parse_annotate_layers(a.annotate.empty() ? "all" : a.annotate);
+        } catch (const lw::Error& e) {
+            throw UsageError(e.what());
+        }
+    }
 
     auto t0 = Clock::now();
     const lw::Scene scene = lw::load_gltf(a.input);
@@ -132,14 +141,16 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
         };
     const lw::Drawing drawing = lw::render(scene, cam, opt);
     if (progress_shown) std::fprintf(stderr, "\r\033[K");
+    const std::vector<lw::OverlayLayer> overlays =
+        given("--annotate") ? lw::annotate(scene, cam, opt, layers) : std::vector<lw::OverlayLayer>{};
 
     t0 = Clock::now();
     // Every output is made in memory first, then each written atomically.
     std::vector<std::pair<std::string, std::string>> files;
     for (const std::string& o : a.outputs) {
-        if (extension(o) == "svg") files.emplace_back(o, lw::svg_document(drawing, style));
+        if (extension(o) == "svg") files.emplace_back(o, lw::svg_document(drawing, style, overlays));
         else {
-            const std::vector<uint8_t> png = lw::png_image(drawing, style);
+            const std::vector<uint8_t> png = lw::png_image(drawing, style, overlays);
             files.emplace_back(o, std::string(png.begin(), png.end()));
         }
     }
@@ -179,6 +190,10 @@ void add_render_options(CLI::App& r, RenderArgs& a) {
                  "hidden-line removal, 3 split pieces, 4 visibility (default)")
         ->check(CLI::Range(1, 4));
     r.add_flag("--stats", a.stats, "print per-stage times and counts on stderr");
+    r.add_option("--annotate", a.annotate,
+                 "overlay layers showing the notes at work: all (the flag alone) or a list of\n"
+                 "vertices,axes,splits,rays,edges")
+        ->expected(0, 1);
 }
 
 }  // namespace

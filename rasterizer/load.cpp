@@ -2,11 +2,12 @@
 //
 // Steps: read the file; split a GLB into its chunks; parse the JSON; check
 // the asset version and the required extensions; read the byte side
-// (buffers, views, accessors: load_accessors.cpp); decode every mesh; read
-// cameras and nodes; check the node hierarchy (one parent each, no cycles);
-// pick the scene; walk it depth-first; place every mesh instance
-// (transform, weld, drop degenerate triangles: conv. §4) and every camera
-// (conv. §3).
+// (buffers, views, accessors: load_accessors.cpp; EXT_meshopt_compression
+// views: load_meshopt.cpp); decode every mesh (KHR_draco_mesh_compression
+// primitives: load_draco.cpp); read cameras and nodes; check the node
+// hierarchy (one parent each, no cycles); pick the scene; walk it
+// depth-first; place every mesh instance (transform, weld, drop degenerate
+// triangles: conv. §4) and every camera (conv. §3).
 #include "accessor.hpp"
 #include "linework/linework.hpp"
 
@@ -91,8 +92,9 @@ void check_asset(const Json& root) {
 }
 
 bool ignorable_extension(std::string_view e) {
-    // Extensions that change nothing a line drawing shows, plus the two we read.
-    return e == "KHR_mesh_quantization" || e == "EXT_mesh_gpu_instancing" || e == "KHR_texture_transform" ||
+    // Extensions that change nothing a line drawing shows, plus the four we read.
+    return e == "KHR_mesh_quantization" || e == "EXT_mesh_gpu_instancing" || e == "KHR_draco_mesh_compression" ||
+           e == "EXT_meshopt_compression" || e == "KHR_texture_transform" ||
            e.starts_with("KHR_materials_") || e == "KHR_lights_punctual" || e == "KHR_texture_basisu" ||
            e == "EXT_texture_webp" || e == "EXT_texture_avif" || e == "KHR_animation_pointer" ||
            e == "KHR_xmp_json_ld";
@@ -116,6 +118,7 @@ enum Mode : int { kPoints = 0, kLines, kLineLoop, kLineStrip, kTriangles, kTrian
 struct PrimitiveRef {
     int mode = kTriangles;
     std::optional<uint32_t> position, indices;  // accessor indices
+    std::optional<gltf::DracoRef> draco;        // KHR_draco_mesh_compression
 };
 
 // One primitive decoded in its mesh's local space.
@@ -147,6 +150,7 @@ PrimitiveRef read_primitive(const Json& p, const std::string& ptr, const Data& d
     const uint64_t mode = uint_member(p, "mode", ptr, kTriangles);
     if (mode > kTriangleFan) fail(at(ptr, "mode"), "invalid mode " + std::to_string(mode));
     out.mode = int(mode);
+    out.draco = gltf::draco_member(p, ptr, d);
     if (const Json* targets = array_member(p, "targets", ptr))
         for (size_t t = 0; t < targets->size(); ++t) {
             PrimitiveRef ignored;
@@ -192,10 +196,22 @@ std::vector<std::vector<PrimitiveRef>> read_meshes(const Json& root, const Data&
     return meshes;
 }
 
+// A Draco primitive: its decoded positions and faces (TRIANGLES or
+// TRIANGLE_STRIP alike: the decoder gives triangles).
+void decode_draco(const Data& d, const PrimitiveRef& p, const std::string& ptr, gltf::DracoBudget& budget,
+                  std::vector<std::string>& notes, Geometry& g) {
+    if (p.mode != kTriangles && p.mode != kTriangleStrip)
+        fail(at(ptr, "mode"), "a KHR_draco_mesh_compression primitive must be TRIANGLES or TRIANGLE_STRIP");
+    gltf::DracoMesh m = gltf::decode_draco(d, *p.draco, *p.position, p.indices, ptr, budget, notes);
+    for (size_t i = 0; i < m.positions.size(); i += 3)
+        g.positions.emplace_back(m.positions[i], m.positions[i + 1], m.positions[i + 2]);
+    g.triangles = std::move(m.triangles);
+}
+
 // Decodes a mesh's primitives; remarks ("<pointer>: POINTS primitive
 // ignored") go to `notes`.
-std::vector<Geometry> decode_mesh(const Data& d, const std::vector<PrimitiveRef>& prims,
-                                  uint32_t mesh, std::vector<std::string>& notes) {
+std::vector<Geometry> decode_mesh(const Data& d, const std::vector<PrimitiveRef>& prims, uint32_t mesh,
+                                  gltf::DracoBudget& budget, std::vector<std::string>& notes) {
     std::vector<Geometry> out;
     for (size_t j = 0; j < prims.size(); ++j) {
         const PrimitiveRef& p = prims[j];
@@ -205,6 +221,11 @@ std::vector<Geometry> decode_mesh(const Data& d, const std::vector<PrimitiveRef>
         if (!p.position) { notes.push_back(ptr + ": primitive without POSITION ignored"); continue; }
         Geometry g;
         g.position_accessor = *p.position;
+        if (p.draco) {
+            decode_draco(d, p, ptr, budget, notes, g);
+            out.push_back(std::move(g));
+            continue;
+        }
         const std::vector<double> v = read_values(d, *p.position, 3, {5126, 5120, 5121, 5122, 5123});
         for (size_t i = 0; i < v.size(); i += 3) g.positions.emplace_back(v[i], v[i + 1], v[i + 2]);
         assemble(p.mode, vertex_order(d, p, uint32_t(g.positions.size())), g);
@@ -596,8 +617,9 @@ Scene load(const std::string& path) {
     const auto prims = read_meshes(root, data);                           // checked references
     Scene scene;
     Model m;
+    gltf::DracoBudget budget;
     for (uint32_t i = 0; i < prims.size(); ++i)                           // every mesh, used or not
-        m.meshes.push_back(decode_mesh(data, prims[i], i, scene.notes));
+        m.meshes.push_back(decode_mesh(data, prims[i], i, budget, scene.notes));
     m.cameras = read_cameras(root);
     m.nodes = read_nodes(root, data, m.meshes.size(), m.cameras.size());
     const std::vector<uint32_t> roots = scene_roots(root, parents_of(m.nodes));

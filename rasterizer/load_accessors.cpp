@@ -1,7 +1,8 @@
 // The byte side of the glTF loader: JSON helpers, the GLB container,
 // buffers (GLB chunk, data: URIs, external files), buffer views, accessors
 // (every component type, byteStride, sparse) and mesh primitives. Every
-// range is checked before it is read; see accessor.hpp.
+// range is checked before it is read; see accessor.hpp. The compression
+// extensions are in load_meshopt.cpp and load_draco.cpp.
 #include "accessor.hpp"
 
 #include <algorithm>
@@ -445,9 +446,6 @@ Accessor load_accessor(const Json& j, const std::string& ptr, const Data& d) {
         fail(at(ptr, "normalized"), "only (u)byte and (u)short accessors can be normalized");
     const uint64_t count = uint_member(j, "count", ptr, std::nullopt);
     if (count == 0 || count > kMaxCount) fail(at(ptr, "count"), "count " + std::to_string(count) + " is not in [1, 2^28]");
-    // Without a view an accessor is zeros: its count is not backed by bytes.
-    if (!a.view && count > std::max<uint64_t>(data_bytes(d), 1 << 16))
-        fail(at(ptr, "count"), "count " + std::to_string(count) + " without bufferView exceeds the file's data");
     a.count = uint32_t(count);
     set_type(a, required(j, "type", ptr), at(ptr, "type"));
     if (a.view) check_range(a, d.views[*a.view], *a.view, ptr);
@@ -461,8 +459,12 @@ Data read_data(const Json& root, const std::string& dir, const Container& file) 
     Data d;
     if (const Json* bs = array_member(root, "buffers", ""))
         for (size_t i = 0; i < bs->size(); ++i) d.buffers.push_back(load_buffer((*bs)[i], at("/buffers", i), i, dir, file));
+    uint64_t decoded = 0;  // EXT_meshopt_compression bytes, all views together
     if (const Json* vs = array_member(root, "bufferViews", ""))
-        for (size_t i = 0; i < vs->size(); ++i) d.views.push_back(load_view((*vs)[i], at("/bufferViews", i), d.buffers));
+        for (size_t i = 0; i < vs->size(); ++i) {
+            d.views.push_back(load_view((*vs)[i], at("/bufferViews", i), d.buffers));
+            d.views.back().decoded = decode_meshopt((*vs)[i], at("/bufferViews", i), d.views.back(), d.buffers, decoded);
+        }
     if (const Json* as = array_member(root, "accessors", ""))
         for (size_t i = 0; i < as->size(); ++i) d.accessors.push_back(load_accessor((*as)[i], at("/accessors", i), d));
     return d;
@@ -482,14 +484,6 @@ double decode(const uint8_t* p, int type, bool normalized) {
         case 5125: return double(le32(p));
         default: return double(std::bit_cast<float>(le32(p)));
     }
-}
-
-// The bytes of a view whose range check passed when it was loaded.
-std::span<const uint8_t> view_bytes(const Data& d, uint32_t view, const std::string& ptr) {
-    const BufferView& v = d.views[view];
-    const Buffer& b = d.buffers[v.buffer];
-    if (!b.missing.empty()) fail(ptr, "its data is in /buffers/" + std::to_string(v.buffer) + ", which " + b.missing);
-    return b.bytes.subspan(v.offset, v.length);
 }
 
 void read_dense(const Data& d, const Accessor& a, const std::string& ptr, std::vector<double>& out) {
@@ -524,13 +518,33 @@ std::string type_name(int components) {
 
 }  // namespace
 
-std::vector<double> read_values(const Data& d, uint32_t index, int components,
-                                std::initializer_list<int> types) {
+std::span<const uint8_t> view_bytes(const Data& d, uint32_t view, const std::string& ptr) {
+    // Ranges were checked when the view was loaded (and decoded).
+    const BufferView& v = d.views[view];
+    if (v.decoded) return *v.decoded;
+    const Buffer& b = d.buffers[v.buffer];
+    if (!b.missing.empty()) fail(ptr, "its data is in /buffers/" + std::to_string(v.buffer) + ", which " + b.missing);
+    return b.bytes.subspan(v.offset, v.length);
+}
+
+void check_type(const Data& d, uint32_t index, int components, std::initializer_list<int> types) {
     const Accessor& a = d.accessors[index];
     const std::string ptr = at("/accessors", index);
     if (a.components != components || a.matrix) fail(ptr, "expected an accessor of type " + type_name(components));
     if (std::find(types.begin(), types.end(), a.component_type) == types.end())
         fail(at(ptr, "componentType"), "componentType " + std::to_string(a.component_type) + " is not allowed here");
+}
+
+std::vector<double> read_values(const Data& d, uint32_t index, int components,
+                                std::initializer_list<int> types) {
+    const Accessor& a = d.accessors[index];
+    const std::string ptr = at("/accessors", index);
+    check_type(d, index, components, types);
+    // Without a view an accessor is zeros: its count is not backed by bytes.
+    // (Checked here, where they would be made: a Draco primitive's accessors
+    // have no view either, and their counts are the decoder's to back.)
+    if (!a.view && a.count > std::max<uint64_t>(data_bytes(d), 1 << 16))
+        fail(at(ptr, "count"), "count " + std::to_string(a.count) + " without bufferView exceeds the file's data");
     std::vector<double> out(size_t(a.count) * size_t(components), 0.0);
     if (a.view) read_dense(d, a, ptr, out);
     if (a.sparse) apply_sparse(d, a, ptr, out);

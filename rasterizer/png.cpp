@@ -11,6 +11,8 @@
 // the samples inside it are set as runs of bits.
 #include <linework/linework.hpp>
 
+#include "sublayers.hpp"
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -39,19 +41,6 @@ struct Span {
         hi = std::max(hi, b);
     }
 };
-
-// Same dash normalisation as the SVG writer: empty means solid.
-std::vector<double> effective_dash(const std::vector<double>& dash) {
-    double sum = 0.0;
-    for (double v : dash) {
-        if (!std::isfinite(v) || v < 0.0) return {};
-        sum += v;
-    }
-    if (!(sum > 0.0) || !std::isfinite(sum)) return {};
-    std::vector<double> out = dash;
-    if (out.size() % 2 == 1) out.insert(out.end(), dash.begin(), dash.end());
-    return out;
-}
 
 // x-range of the disk (c, r) on the line y = ys.
 void disk_span(dvec2 c, double r2, double ys, Span& s) {
@@ -285,18 +274,27 @@ void composite(std::vector<uint8_t>& rgba, const MaskLayer& m, Color c) {
     }
 }
 
-// Rasterizes and composites the polylines of one visibility.
+// Rasterizes and composites the polylines of one visibility, sublayer by
+// sublayer (the same sublayers, in the same order, as the SVG's groups).
 void draw_layer(std::vector<uint8_t>& rgba, MaskLayer& m, const Drawing& d, bool visible,
-                Color color, const Pen& pen) {
-    if (!(pen.r > 0.0) || !std::isfinite(pen.r) || color.a == 0) return;
-    std::fill(m.bits.begin(), m.bits.end(), uint16_t{0});
-    bool any = false;
-    for (const Polyline& p : d.lines) {
-        if (p.visible != visible || p.points.size() < 2) continue;
-        draw_polyline(m, p.points, pen);
-        any = true;
+                const Style& s) {
+    Pen pen;
+    if (!visible) {
+        pen.dash = effective_dash(s.hidden_dash);
+        for (double v : pen.dash) pen.period += v;
     }
-    if (any) composite(rgba, m, color);
+    for (const Sublayer& sub : sublayers(s, visible)) {
+        pen.r = sub.width / 2.0;
+        if (!(pen.r > 0.0) || !std::isfinite(pen.r) || sub.color.a == 0) continue;
+        std::fill(m.bits.begin(), m.bits.end(), uint16_t{0});
+        bool any = false;
+        for (const Polyline& p : d.lines) {
+            if (p.visible != visible || p.points.size() < 2 || !sub.has(p.kind)) continue;
+            draw_polyline(m, p.points, pen);
+            any = true;
+        }
+        if (any) composite(rgba, m, sub.color);
+    }
 }
 
 // One PNG chunk: length, type, data, CRC of type and data.
@@ -311,7 +309,7 @@ void put_chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data,
 
 // RGBA8 to PNG: every row filtered with "Up" (the first with "None"), then
 // deflated by zlib at level 3. The same bytes for the same pixels.
-std::vector<uint8_t> encode_png(const std::vector<uint8_t>& rgba, int w, int h) {
+std::vector<uint8_t> encode_rgba(const std::vector<uint8_t>& rgba, int w, int h) {
     const size_t stride = size_t(w) * 4;
     std::vector<uint8_t> raw((stride + 1) * size_t(h));
     for (size_t y = 0; y < size_t(h); ++y) {
@@ -333,9 +331,25 @@ std::vector<uint8_t> encode_png(const std::vector<uint8_t>& rgba, int w, int h) 
     return out;
 }
 
+// The --annotate layers (annotate.cpp): each group one union of its lines and dots.
+void draw_overlays(std::vector<uint8_t>& rgba, MaskLayer& m, const std::vector<OverlayLayer>& overlays) {
+    for (const OverlayLayer& layer : overlays)
+        for (const OverlayGroup& g : layer.groups) {
+            if (g.lines.empty() && g.dots.empty()) continue;
+            std::fill(m.bits.begin(), m.bits.end(), uint16_t{0});
+            for (const auto& line : g.lines) draw_polyline(m, line, Pen{g.width_px / 2.0, {}, 0.0});
+            for (dvec2 p : g.dots)
+                if (p.x > -g.dot_px && p.y > -g.dot_px && p.x < m.w + g.dot_px && p.y < m.h + g.dot_px)
+                    draw_capsule(m, p, p, g.dot_px / 2.0);
+            composite(rgba, m, g.color);
+        }
+}
+
 }  // namespace
 
-std::vector<uint8_t> png_image(const Drawing& d, const Style& s) {
+std::vector<uint8_t> png_image(const Drawing& d, const Style& s) { return png_image(d, s, {}); }
+
+std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays) {
     const int w = d.camera.width, h = d.camera.height;
     // Sizes zlib (one call) and the sample grid can handle.
     if (w <= 0 || h <= 0 || (static_cast<long long>(w) * 4 + 1) * h > INT_MAX / 2)
@@ -351,11 +365,19 @@ std::vector<uint8_t> png_image(const Drawing& d, const Style& s) {
         }
     // Hidden layer (dashed) underneath, then the visible layer.
     MaskLayer m{w, h, std::vector<uint16_t>(static_cast<size_t>(w) * h)};
-    Pen hidden{s.hidden_stroke_px / 2.0, effective_dash(s.hidden_dash), 0.0};
-    for (double v : hidden.dash) hidden.period += v;
-    draw_layer(rgba, m, d, false, s.hidden, hidden);
-    draw_layer(rgba, m, d, true, s.visible, Pen{s.stroke_px / 2.0, {}, 0.0});
-    return encode_png(rgba, w, h);
+    draw_layer(rgba, m, d, false, s);
+    draw_layer(rgba, m, d, true, s);
+    draw_overlays(rgba, m, overlays);
+    return encode_rgba(rgba, w, h);
+}
+
+std::vector<uint8_t> encode_png(const Image& img) {
+    if (img.width <= 0 || img.height <= 0 ||
+        (static_cast<long long>(img.width) * 4 + 1) * img.height > INT_MAX / 2 ||
+        img.rgba.size() != static_cast<size_t>(img.width) * img.height * 4)
+        throw Error("png: invalid image " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                    " with " + std::to_string(img.rgba.size()) + " bytes");
+    return encode_rgba(img.rgba, img.width, img.height);
 }
 
 }  // namespace lw

@@ -1,6 +1,8 @@
 // SVG output: the drawing as two groups of polylines (conv. §6).
 #include <linework/linework.hpp>
 
+#include "sublayers.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -40,43 +42,29 @@ std::string fmt_rgb(Color c) {
 // The alpha of a colour as an opacity value.
 std::string fmt_alpha(Color c) { return fmt_num(c.a / 255.0); }
 
-// The dash array as SVG reads it: empty when the stroke is solid (no
-// entries, a negative or non-finite entry, or all zero); odd counts doubled.
-std::vector<double> effective_dash(const std::vector<double>& dash) {
-    double sum = 0.0;
-    for (double v : dash) {
-        if (!std::isfinite(v) || v < 0.0) return {};
-        sum += v;
-    }
-    if (!(sum > 0.0) || !std::isfinite(sum)) return {};
-    std::vector<double> out = dash;
-    if (out.size() % 2 == 1) out.insert(out.end(), dash.begin(), dash.end());
-    return out;
+// The attributes of a sublayer: colour and width; dashes when there are
+// any; group opacity, so that overlapping strokes of a sublayer blend as
+// one union, exactly as the PNG does (stroke-opacity would blend each
+// polyline on its own).
+std::string stroke_attributes(Color color, double width) {
+    return " stroke=\"" + fmt_rgb(color) + "\" stroke-width=\"" + fmt_num(width) + "\"";
 }
 
-// The opening tag of one layer group.
-std::string group_open(const char* id, Color color, double width,
-                       const std::vector<double>& dash) {
-    std::string s = "<g id=\"";
-    s += id;
-    s += "\" fill=\"none\" stroke=\"" + fmt_rgb(color) + "\" stroke-width=\"" + fmt_num(width) +
-         "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
-    // Dashes, when there are any.
-    if (!dash.empty()) {
-        s += " stroke-dasharray=\"";
-        for (size_t i = 0; i < dash.size(); ++i) {
-            if (i) s += ' ';
-            s += fmt_num(dash[i]);
-        }
-        s += "\"";
+std::string dash_attribute(const std::vector<double>& dash) {
+    if (dash.empty()) return "";
+    std::string s = " stroke-dasharray=\"";
+    for (size_t i = 0; i < dash.size(); ++i) {
+        if (i) s += ' ';
+        s += fmt_num(dash[i]);
     }
-    // Group opacity, so that overlapping strokes of a layer blend as one
-    // union, exactly as the PNG does (stroke-opacity would blend each
-    // polyline on its own).
-    if (color.a != 255) s += " opacity=\"" + fmt_alpha(color) + "\"";
-    s += ">\n";
-    return s;
+    return s + "\"";
 }
+
+std::string opacity_attribute(Color color) {
+    return color.a != 255 ? " opacity=\"" + fmt_alpha(color) + "\"" : "";
+}
+
+constexpr const char* kRound = " stroke-linecap=\"round\" stroke-linejoin=\"round\"";
 
 // One <polyline> element.
 void append_polyline(std::string& out, const Polyline& p) {
@@ -92,18 +80,48 @@ void append_polyline(std::string& out, const Polyline& p) {
     out += "\"/>\n";
 }
 
-// One layer: the group and every polyline of that visibility, in order.
-void append_layer(std::string& out, const Drawing& d, bool visible, const char* id,
-                  Color color, double width, const std::vector<double>& dash) {
-    out += group_open(id, color, width, dash);
+// Whether some line of this visibility is drawn in sublayer `sub`.
+bool has_lines(const Drawing& d, bool visible, const Sublayer& sub) {
     for (const Polyline& p : d.lines)
-        if (p.visible == visible && p.points.size() >= 2) append_polyline(out, p);
+        if (p.visible == visible && p.points.size() >= 2 && sub.has(p.kind)) return true;
+    return false;
+}
+
+// One layer: the group and every polyline of that visibility, in order.
+// Without per-kind overrides the group itself carries the stroke; with
+// them, each sublayer that has lines is a nested group of its own.
+void append_layer(std::string& out, const Drawing& d, bool visible, const Style& s) {
+    const char* id = visible ? "visible" : "hidden";
+    const std::vector<double> dash = visible ? std::vector<double>{} : effective_dash(s.hidden_dash);
+    const std::vector<Sublayer> subs = sublayers(s, visible);
+    if (subs.size() == 1) {
+        out += std::string("<g id=\"") + id + "\" fill=\"none\"" +
+               stroke_attributes(subs[0].color, subs[0].width) + kRound +
+               dash_attribute(dash) + opacity_attribute(subs[0].color) + ">\n";
+        for (const Polyline& p : d.lines)
+            if (p.visible == visible && p.points.size() >= 2) append_polyline(out, p);
+        out += "</g>\n";
+        return;
+    }
+    out += std::string("<g id=\"") + id + "\" fill=\"none\"" + kRound + ">\n";
+    for (const Sublayer& sub : subs) {
+        if (!has_lines(d, visible, sub)) continue;
+        out += std::string("<g class=\"sublayer ") +
+               (sub.kind < 0 ? "default" : kind_name(static_cast<EdgeKind>(sub.kind))) + "\"" +
+               stroke_attributes(sub.color, sub.width) + dash_attribute(dash) +
+               opacity_attribute(sub.color) + ">\n";
+        for (const Polyline& p : d.lines)
+            if (p.visible == visible && p.points.size() >= 2 && sub.has(p.kind)) append_polyline(out, p);
+        out += "</g>\n";
+    }
     out += "</g>\n";
 }
 
 }  // namespace
 
-std::string svg_document(const Drawing& d, const Style& s) {
+std::string svg_document(const Drawing& d, const Style& s) { return svg_document(d, s, {}); }
+
+std::string svg_document(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays) {
     const std::string w = std::to_string(d.camera.width), h = std::to_string(d.camera.height);
     std::string out;
     // Header: size and viewBox in pixels.
@@ -121,11 +139,10 @@ std::string svg_document(const Drawing& d, const Style& s) {
     // Hidden layer first, underneath; only when there is something hidden.
     bool any_hidden = false;
     for (const Polyline& p : d.lines) any_hidden = any_hidden || (!p.visible && p.points.size() >= 2);
-    if (any_hidden)
-        append_layer(out, d, false, "hidden", s.hidden, s.hidden_stroke_px,
-                     effective_dash(s.hidden_dash));
+    if (any_hidden) append_layer(out, d, false, s);
     // Visible layer on top, always present.
-    append_layer(out, d, true, "visible", s.visible, s.stroke_px, {});
+    append_layer(out, d, true, s);
+    for (const OverlayLayer& o : overlays) out += overlay_svg(o);  // --annotate layers (annotate.cpp)
     out += "</svg>\n";
     return out;
 }

@@ -15,6 +15,11 @@ gtest_discover_tests(linework_tests DISCOVERY_TIMEOUT 60)
 # Golden files: byte-for-byte, and the same for 1 and 4 threads.
 add_test(NAME golden COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh $<TARGET_FILE:linework>)
 
+# docs/tutorial.md's pictures and printouts (docs/tutorial/) are made again in
+# a temporary directory and compared byte for byte; its commands and quoted
+# lines must match too. After a deliberate change: docs/make_tutorial.sh build/linework
+add_test(NAME tutorial COMMAND ${CMAKE_SOURCE_DIR}/docs/make_tutorial.sh $<TARGET_FILE:linework> --check)
+
 # An independent implementation of CONVENTIONS.md (tools/oracle.py: dense
 # sampling instead of exact splitting) scores our JSON on random scenes and
 # on the saved scenes where the two once disagreed.

@@ -1,7 +1,8 @@
 // Tests of lw::load_gltf: the shared corpus (BoxTextured packagings, the
-// engine, cameras, primitive modes, bad files, the glTF-Validator suite)
-// and small files written here (hierarchy, quantized and sparse accessors,
-// strips, fans, lines, welding, errors).
+// engine, its Draco version, cameras, primitive modes, bad files, the
+// glTF-Validator suite) and small files written here (hierarchy, quantized
+// and sparse accessors, strips, fans, lines, welding, errors, Draco and
+// meshopt compression with the libraries' encoders).
 #include "accessor.hpp"
 #include "linework/linework.hpp"
 
@@ -9,6 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include <glm/geometric.hpp>
+
+#include <draco/compression/encode.h>
+#include <draco/metadata/geometry_metadata.h>
+#include <draco/mesh/triangle_soup_mesh_builder.h>
+#include <meshoptimizer.h>
 
 #include <bit>
 #include <chrono>
@@ -277,11 +283,65 @@ TEST(LoadCorpus, OtherModelsLoad) {
     }
 }
 
-TEST(LoadCorpus, DracoIsRefused) {
+TEST(LoadCorpus, DracoEngineMatchesTheGlb) {
     REQUIRE_CORPUS();
     const std::string path = kCorpus + "models/draco/2CylinderEngine.gltf";
-    EXPECT_EQ(load_error(path), path + ": /extensionsRequired/0: requires extension KHR_draco_mesh_compression, "
-                                       "which linework cannot decode");
+    const lw::Scene d = lw::load_gltf(path);
+    const lw::Scene g = lw::load_gltf(kCorpus + "models/2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+    EXPECT_TRUE(d.notes.empty());  // every decoded count is its accessor's
+    ASSERT_EQ(d.instances.size(), g.instances.size());
+    for (size_t i = 0; i < d.instances.size(); ++i) {
+        EXPECT_EQ(d.instances[i].node, g.instances[i].node);
+        EXPECT_EQ(d.instances[i].mesh, g.instances[i].mesh);
+    }
+
+    // Triangles. The Draco encoder left out the 10,419 faces that welding
+    // finds degenerate (10,413 repeat an index): its meshes have 65,311 of
+    // the glb's 75,730, which placed are 110,336, the glb's count after
+    // welding. Welding the decoded meshes drops 13 that 11-bit quantization
+    // made degenerate: 110,323.
+    const json doc = json::parse(std::ifstream(path));
+    std::vector<size_t> per_mesh;
+    for (const json& mesh : doc["meshes"]) {
+        per_mesh.push_back(0);
+        for (const json& p : mesh["primitives"]) per_mesh.back() += doc["accessors"][p["indices"].get<size_t>()]["count"].get<size_t>() / 3;
+    }
+    size_t placed = 0;
+    for (size_t i = 0; i < d.instances.size(); ++i) {
+        placed += per_mesh[d.instances[i].mesh];
+        EXPECT_EQ(per_mesh[d.instances[i].mesh], g.instances[i].triangle_count) << i;  // instance by instance
+    }
+    EXPECT_EQ(placed, 110336u);
+    EXPECT_EQ(g.triangles.size(), 110336u);
+    EXPECT_EQ(d.triangles.size(), 110323u);
+
+    // Welded vertices: 57,384 against 60,041. Quantization merges 2,957
+    // vertices that lie within a step of another (in 20 instances) and
+    // splits 300 that are equal in two primitives of one mesh quantized on
+    // two grids (15 of mesh 6, in each of its 20 instances).
+    EXPECT_EQ(g.positions.size(), 60041u);
+    EXPECT_EQ(d.positions.size(), 57384u);
+
+    // Bounds. Each primitive is quantized to 11 bits over a cube whose side
+    // is at most 270.972: a coordinate is at most half a step, 0.0662, off
+    // its source. The nodes only rotate and translate, so a world coordinate
+    // is at most sqrt(3) times that off: 0.115, 1.4e-4 of the 836 diagonal.
+    // (Measured: 0.025 for the scene, 0.056 for the worst instance.)
+    const double tol = std::sqrt(3.0) * 0.5 * 270.972 / 2047.0;
+    const lw::Bounds bd = lw::scene_bounds(d), bg = lw::scene_bounds(g);
+    EXPECT_NEAR(bg.diagonal(), 836.05, 0.01);
+    EXPECT_LT(tol, 1.5e-4 * bg.diagonal());
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(bd.lo[k], bg.lo[k], tol);
+        EXPECT_NEAR(bd.hi[k], bg.hi[k], tol);
+    }
+    for (size_t i = 0; i < d.instances.size(); ++i) {
+        const lw::Bounds a = lw::instance_bounds(d, d.instances[i]), b = lw::instance_bounds(g, g.instances[i]);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_NEAR(a.lo[k], b.lo[k], tol) << i;
+            EXPECT_NEAR(a.hi[k], b.hi[k], tol) << i;
+        }
+    }
 }
 
 TEST(LoadCorpus, BadFiles) {
@@ -627,8 +687,8 @@ TEST_F(LoadTest, GeometryErrorsNameTheObject) {
         d["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
         d["nodes"][0]["scale"] = {1, 1, 1};
     });
-    edit("draco", "/extensionsRequired/0: requires extension KHR_draco_mesh_compression, which linework cannot decode",
-         [](json& d) { d["extensionsRequired"] = {"KHR_draco_mesh_compression"}; });
+    edit("required", "/extensionsRequired/1: requires extension EXT_fictional_compression, which linework cannot decode",
+         [](json& d) { d["extensionsRequired"] = {"KHR_draco_mesh_compression", "EXT_fictional_compression"}; });
     edit("yfov", "/cameras/0/perspective/yfov: must be > 0", [](json& d) {
         d["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0}, {"znear", 0.1}}}}};
     });
@@ -665,4 +725,385 @@ TEST_F(LoadTest, GeometryErrorsNameTheObject) {
     big["nodes"][0]["scale"] = {1e300, 1, 1};
     const std::string huge = write_json("huge.gltf", big);
     EXPECT_EQ(load_error(huge), huge + ": /accessors/0: vertex 1 is not finite in world space (node /nodes/0)");
+}
+
+// --------------------------------------------------------------- Draco --
+
+namespace {
+
+// The unit cube: 8 corners, 12 triangles.
+const std::vector<float> kCube = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+const std::vector<uint16_t> kCubeFaces = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                                          1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+
+struct DracoBlob {
+    Bytes bytes;        // padded to 4
+    size_t length = 0;  // of the bitstream
+    uint32_t position_id = 0;
+};
+
+// The cube as Draco's encoder writes it (edgebreaker or sequential,
+// `metadata` or not), with positions left unquantized: decoding gives them
+// back exactly.
+DracoBlob draco_cube(int method = draco::MESH_EDGEBREAKER_ENCODING, bool metadata = false) {
+    draco::TriangleSoupMeshBuilder builder;
+    builder.Start(12);
+    const int att = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
+    for (int f = 0; f < 12; ++f)
+        builder.SetAttributeValuesForFace(att, draco::FaceIndex(f), &kCube[3 * kCubeFaces[3 * f]],
+                                          &kCube[3 * kCubeFaces[3 * f + 1]], &kCube[3 * kCubeFaces[3 * f + 2]]);
+    const std::unique_ptr<draco::Mesh> mesh = builder.Finalize();
+    if (metadata) {  // nested blocks and one for the attribute: skipped when counts are read
+        auto geometry = std::make_unique<draco::GeometryMetadata>();
+        geometry->AddEntryString("name", "cube");
+        auto sub = std::make_unique<draco::Metadata>();
+        sub->AddEntryIntArray("sizes", {1, 2, 3});
+        sub->AddSubMetadata("deeper", std::make_unique<draco::Metadata>());
+        geometry->AddSubMetadata("sub", std::move(sub));
+        mesh->AddMetadata(std::move(geometry));
+        auto position = std::make_unique<draco::AttributeMetadata>();
+        position->AddEntryString("unit", "metre");
+        mesh->AddAttributeMetadata(att, std::move(position));
+    }
+    draco::Encoder encoder;
+    encoder.SetEncodingMethod(method);
+    draco::EncoderBuffer out;
+    EXPECT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &out).ok());
+    DracoBlob b;
+    b.bytes.data.assign(out.data(), out.data() + out.size());
+    b.length = out.size();
+    b.bytes.pad4();
+    b.position_id = mesh->attribute(att)->unique_id();
+    return b;
+}
+
+json draco_doc(const DracoBlob& b) {
+    const json ext = {{"bufferView", 0}, {"attributes", {{"POSITION", b.position_id}}}};
+    return {{"asset", {{"version", "2.0"}}},
+            {"extensionsUsed", {"KHR_draco_mesh_compression"}},
+            {"extensionsRequired", {"KHR_draco_mesh_compression"}},
+            {"buffers", {data_buffer(b.bytes)}},
+            {"bufferViews", {view(0, b.length)}},
+            {"accessors", {{{"componentType", 5126}, {"count", 8}, {"type", "VEC3"}},
+                           {{"componentType", 5123}, {"count", 36}, {"type", "SCALAR"}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1},
+                                          {"extensions", {{"KHR_draco_mesh_compression", ext}}}}}}}}},
+            {"nodes", {{{"mesh", 0}, {"translation", {10, 0, 0}}}}},
+            {"scenes", {{{"nodes", {0}}}}}};
+}
+
+// A triangle as its three corners, starting at the smallest (winding kept).
+using Corners = std::array<std::array<double, 3>, 3>;
+Corners corners(const std::array<std::array<double, 3>, 3>& t) {
+    const size_t k = size_t(std::min_element(t.begin(), t.end()) - t.begin());
+    return {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
+}
+
+}  // namespace
+
+TEST_F(LoadTest, DracoCubeIsExact) {
+    // The same corners and triangles (winding too), in Draco's order.
+    std::set<Corners> expect;
+    for (size_t f = 0; f < 12; ++f) {
+        Corners t;
+        for (size_t k = 0; k < 3; ++k) {
+            const float* p = &kCube[3 * kCubeFaces[3 * f + k]];
+            t[k] = {p[0] + 10.0, p[1], p[2]};
+        }
+        expect.insert(corners(t));
+    }
+    const std::pair<int, bool> kinds[] = {
+        {draco::MESH_EDGEBREAKER_ENCODING, false}, {draco::MESH_SEQUENTIAL_ENCODING, false}, {draco::MESH_EDGEBREAKER_ENCODING, true}};
+    for (auto [method, metadata] : kinds) {
+        SCOPED_TRACE(std::to_string(method) + (metadata ? " with metadata" : ""));
+        const DracoBlob blob = draco_cube(method, metadata);
+        ASSERT_GT(blob.length, 11u);
+        EXPECT_EQ(blob.bytes.data[8], method);                        // the header says so
+        EXPECT_EQ((blob.bytes.data[10] & 0x80) != 0, metadata);
+        const lw::Scene s = lw::load_gltf(write_json("cube.gltf", draco_doc(blob)));
+        EXPECT_TRUE(s.notes.empty());
+        ASSERT_EQ(s.positions.size(), 8u);
+        ASSERT_EQ(s.triangles.size(), 12u);
+        std::set<Corners> got;
+        for (const lw::Triangle& tri : s.triangles) {
+            Corners t;
+            for (size_t k = 0; k < 3; ++k) t[k] = {s.positions[tri.v[k]].x, s.positions[tri.v[k]].y, s.positions[tri.v[k]].z};
+            got.insert(corners(t));
+        }
+        EXPECT_EQ(got, expect);
+    }
+}
+
+TEST_F(LoadTest, DracoErrorsNameThePrimitive) {
+    const DracoBlob blob = draco_cube();
+    std::vector<std::pair<json, std::string>> cases;
+    auto edit = [&](const std::string& problem, auto change) {
+        json doc = draco_doc(blob);
+        change(doc);
+        cases.push_back({doc, problem});
+    };
+    const std::string prim = "/meshes/0/primitives/0", ext = prim + "/extensions/KHR_draco_mesh_compression";
+    edit(prim + ": the Draco data has no attribute with unique id 99 (POSITION)", [&](json& d) {
+        d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]["POSITION"] = 99;
+    });
+    edit(prim + ": cannot decode the Draco data: ", [](json& d) { d["bufferViews"][0]["byteLength"] = 20; });
+    edit(prim + ": cannot decode the Draco data: ", [&](json& d) {
+        Bytes junk;
+        for (int i = 0; i < 64; ++i) junk.u8(uint8_t(i * 37));
+        d["buffers"][0] = data_buffer(junk);
+        d["bufferViews"][0]["byteLength"] = 64;
+    });
+    // Headers claiming 1.3 billion and 2^28 - 1 faces (and as many symbols):
+    // Draco would size its tables for them (over 24 GiB; 6 GiB) before
+    // finding no data behind them.
+    const auto bomb = [](json& d, uint8_t top) {
+        Bytes b;  // "DRACO" 2.2, mesh, edgebreaker, no flags; standard traversal,
+                  // 8 vertices, the faces, 1 attribute datum, as many symbols, 0 splits
+        b.data = {'D', 'R', 'A', 'C', 'O', 2, 2, 1, 1, 0, 0, 0, 8, 0xff, 0xff, 0xff, 0xff, top, 1, 0xff, 0xff, 0xff, 0xff, top, 0};
+        b.data.resize(64, 0);
+        d["buffers"][0] = data_buffer(b);
+        d["bufferViews"][0]["byteLength"] = b.size();
+    };
+    edit(prim + ": the Draco data claims 1342177279 triangles and 8 vertices: more than 2^28",
+         [&](json& d) { bomb(d, 0x04); });
+    edit(prim + ": the Draco data claims 268435455 triangles in 64 bytes, more than any encoder packs",
+         [&](json& d) { bomb(d, 0x00); });
+    edit(prim + "/mode: a KHR_draco_mesh_compression primitive must be TRIANGLES or TRIANGLE_STRIP",
+         [](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 1; });
+    edit(ext + "/bufferView: unresolved reference /bufferViews/5",
+         [](json& d) { d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["bufferView"] = 5; });
+    edit(ext + ": missing required property 'attributes'",
+         [](json& d) { d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"].erase("attributes"); });
+    edit("/accessors/1: expected an accessor of type SCALAR", [](json& d) { d["accessors"][1]["type"] = "VEC2"; });
+    edit(prim + ": uncompressed POSITION accessor /accessors/0 has count 3, the Draco data 8", [](json& d) {
+        d["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"] = json::object();
+        d["accessors"][0]["count"] = 3;
+    });
+    for (size_t i = 0; i < cases.size(); ++i) {
+        const std::string path = write_json("case" + std::to_string(i) + ".gltf", cases[i].first);
+        const std::string e = load_error(path);
+        EXPECT_EQ(e.rfind(path + ": " + cases[i].second, 0), 0u) << e;
+    }
+    // Counts that disagree with the decoded mesh: a remark, the decoded data wins.
+    // (A count beyond the file's bytes is no error here: Draco backs it.)
+    json doc = draco_doc(blob);
+    doc["accessors"][0]["count"] = 7;
+    doc["accessors"][1]["count"] = 300000;
+    const std::string path = write_json("count.gltf", doc);
+    const lw::Scene s = lw::load_gltf(path);
+    EXPECT_EQ(s.triangles.size(), 12u);
+    ASSERT_EQ(s.notes.size(), 2u);
+    EXPECT_EQ(s.notes[0], path + ": " + prim + ": POSITION accessor /accessors/0 has count 7, the Draco data 8; "
+                                               "the decoded data is used");
+    EXPECT_EQ(s.notes[1], path + ": " + prim + ": indices accessor /accessors/1 has count 300000, the Draco data 36; "
+                                               "the decoded data is used");
+}
+
+// ------------------------------------------------------------- meshopt --
+
+namespace {
+
+// A 4 x 4 grid at z = x y / 4 (all vertices distinct), 18 triangles, and a
+// line strip along its diagonal; every coordinate a multiple of 1/16.
+struct Grid {
+    std::vector<float> positions;
+    std::vector<uint32_t> triangles, strip{0, 5, 10, 15};
+};
+Grid grid() {
+    Grid g;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) g.positions.insert(g.positions.end(), {x * 0.5f, y * 0.25f, float(x * y) / 4});
+    for (uint32_t y = 0; y < 3; ++y)
+        for (uint32_t x = 0; x < 3; ++x) {
+            const uint32_t v = y * 4 + x;
+            g.triangles.insert(g.triangles.end(), {v, v + 1, v + 5, v, v + 5, v + 4});
+        }
+    return g;
+}
+
+std::vector<uint8_t> encode_vertices(const void* data, size_t count, size_t stride) {
+    std::vector<uint8_t> out(meshopt_encodeVertexBufferBound(count, stride));
+    out.resize(meshopt_encodeVertexBuffer(out.data(), out.size(), data, count, stride));
+    return out;
+}
+std::vector<uint8_t> encode_triangles(const std::vector<uint32_t>& indices) {
+    std::vector<uint8_t> out(meshopt_encodeIndexBufferBound(indices.size(), 16));
+    out.resize(meshopt_encodeIndexBuffer(out.data(), out.size(), indices.data(), indices.size()));
+    return out;
+}
+std::vector<uint8_t> encode_sequence(const std::vector<uint32_t>& indices) {
+    std::vector<uint8_t> out(meshopt_encodeIndexSequenceBound(indices.size(), 16));
+    out.resize(meshopt_encodeIndexSequence(out.data(), out.size(), indices.data(), indices.size()));
+    return out;
+}
+
+// A file whose views all decode from buffer 0 (a data: URI of the streams)
+// and fall back to buffer 1 (no data, as gltfpack writes them).
+struct MeshoptFile {
+    Bytes streams;
+    size_t fallback = 0;
+    json views = json::array(), accessors = json::array();
+
+    // A view of `count` x `stride` bytes; `vertex`: with the parent byteStride.
+    void add(const std::vector<uint8_t>& stream, size_t stride, size_t count, const char* mode,
+             const char* filter = "NONE", bool vertex = false) {
+        const json ext = {{"buffer", 0}, {"byteOffset", streams.size()}, {"byteLength", stream.size()},
+                          {"byteStride", stride}, {"count", count}, {"mode", mode}, {"filter", filter}};
+        json v = {{"buffer", 1}, {"byteOffset", fallback}, {"byteLength", stride * count},
+                  {"extensions", {{"EXT_meshopt_compression", ext}}}};
+        if (vertex) v["byteStride"] = stride;
+        views.push_back(v);
+        streams.data.insert(streams.data.end(), stream.begin(), stream.end());
+        streams.pad4();
+        fallback = (fallback + stride * count + 3) / 4 * 4;
+    }
+    json doc(const json& meshes, const json& nodes) const {
+        const json fb = {{"byteLength", fallback}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}};
+        return {{"asset", {{"version", "2.0"}}},
+                {"extensionsUsed", {"EXT_meshopt_compression", "EXT_mesh_gpu_instancing"}},
+                {"extensionsRequired", {"EXT_meshopt_compression"}},
+                {"buffers", {data_buffer(streams), fb}},
+                {"bufferViews", views},
+                {"accessors", accessors},
+                {"meshes", meshes},
+                {"nodes", nodes},
+                {"scenes", {{{"nodes", {0}}}}}};
+    }
+};
+
+// The grid: positions (ATTRIBUTES), u16 triangles (TRIANGLES), a u32 line
+// strip (INDICES), on a node moved by +5 in z.
+MeshoptFile grid_file(const Grid& g) {
+    MeshoptFile f;
+    f.add(encode_vertices(g.positions.data(), 16, 12), 12, 16, "ATTRIBUTES", "NONE", true);
+    f.add(encode_triangles(g.triangles), 2, 54, "TRIANGLES");
+    f.add(encode_sequence(g.strip), 4, 4, "INDICES");
+    f.accessors = {accessor(0, 5126, 16, "VEC3"), accessor(1, 5123, 54, "SCALAR"), accessor(2, 5125, 4, "SCALAR")};
+    return f;
+}
+json grid_doc(const MeshoptFile& f) {
+    const json meshes = {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}},
+                                          {{"attributes", {{"POSITION", 0}}}, {"indices", 2}, {"mode", 3}}}}}};
+    return f.doc(meshes, {{{"mesh", 0}, {"translation", {0, 0, 5}}}});
+}
+
+}  // namespace
+
+TEST_F(LoadTest, MeshoptGridIsExact) {
+    const Grid g = grid();
+    const lw::Scene s = lw::load_gltf(write_json("grid.gltf", grid_doc(grid_file(g))));
+    // Every vertex distinct and used: the scene keeps the file's order.
+    ASSERT_EQ(s.positions.size(), 16u);
+    for (size_t i = 0; i < 16; ++i)
+        EXPECT_EQ(s.positions[i], lw::dvec3(g.positions[3 * i], g.positions[3 * i + 1], g.positions[3 * i + 2] + 5.0)) << i;
+    // The triangles in order, each as written but maybe rotated (the codec
+    // may start a triangle at another corner; the winding stays).
+    ASSERT_EQ(s.triangles.size(), 18u);
+    for (size_t t = 0; t < 18; ++t) {
+        const uint32_t* v = s.triangles[t].v;
+        const uint32_t* w = &g.triangles[3 * t];
+        const size_t r = v[0] == w[0] ? 0 : v[0] == w[1] ? 1 : 2;
+        for (size_t k = 0; k < 3; ++k) EXPECT_EQ(v[k], w[(k + r) % 3]) << t;
+    }
+    ASSERT_EQ(s.lines.size(), 3u);
+    for (size_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(s.lines[k].v[0], g.strip[k]);
+        EXPECT_EQ(s.lines[k].v[1], g.strip[k + 1]);
+    }
+}
+
+TEST_F(LoadTest, MeshoptFilters) {
+    // Positions through EXPONENTIAL (24-bit mantissas: exact here), u32
+    // triangles, two instances whose rotations go through QUATERNION, and
+    // normals through OCTAHEDRAL.
+    const Grid g = grid();
+    MeshoptFile f;
+    std::vector<uint8_t> exp(16 * 12), quat(2 * 8), oct(16 * 4);
+    meshopt_encodeFilterExp(exp.data(), 16, 12, 24, g.positions.data());
+    f.add(encode_vertices(exp.data(), 16, 12), 12, 16, "ATTRIBUTES", "EXPONENTIAL", true);
+    f.add(encode_triangles(g.triangles), 4, 54, "TRIANGLES");
+    const float h = std::sqrt(0.5f), rotations[8] = {0, 0, 0, 1, 0, 0, h, h};  // identity; a quarter turn about +Z
+    meshopt_encodeFilterQuat(quat.data(), 2, 8, 16, rotations);
+    f.add(encode_vertices(quat.data(), 2, 8), 8, 2, "ATTRIBUTES", "QUATERNION");
+    std::vector<float> normals;
+    for (int i = 0; i < 16; ++i) normals.insert(normals.end(), {0.6f, 0.0f, -0.8f, 0.0f});
+    meshopt_encodeFilterOct(oct.data(), 16, 4, 8, normals.data());
+    f.add(encode_vertices(oct.data(), 16, 4), 4, 16, "ATTRIBUTES", "OCTAHEDRAL", true);
+    json rotation = accessor(2, 5122, 2, "VEC4"), normal = accessor(3, 5120, 16, "VEC3");
+    rotation["normalized"] = normal["normalized"] = true;
+    f.accessors = {accessor(0, 5126, 16, "VEC3"), accessor(1, 5125, 54, "SCALAR"), rotation, normal};
+    const json meshes = {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 3}}}, {"indices", 1}}}}}};
+    const json nodes = {{{"mesh", 0}, {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", {{"ROTATION", 2}}}}}}}}};
+    const std::string path = write_json("filters.gltf", f.doc(meshes, nodes));
+    const lw::Scene s = lw::load_gltf(path);
+
+    ASSERT_EQ(s.instances.size(), 2u);
+    ASSERT_EQ(s.positions.size(), 32u);
+    for (size_t i = 0; i < 16; ++i) {
+        const lw::dvec3 p(g.positions[3 * i], g.positions[3 * i + 1], g.positions[3 * i + 2]);
+        EXPECT_EQ(s.positions[i], p) << i;
+        EXPECT_LT(glm::length(s.positions[16 + i] - lw::dvec3(-p.y, p.x, p.z)), 1e-4) << i;  // 16-bit quaternion
+    }
+    EXPECT_EQ(s.triangles.size(), 36u);
+
+    // The normals, read as the loader reads accessors: 8-bit octahedral.
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+    const lw::gltf::Container file = lw::gltf::split_container(bytes);
+    const lw::gltf::Data data = lw::gltf::read_data(json::parse(file.json), dir_.string(), file);
+    const std::vector<double> n = lw::gltf::read_values(data, 3, 3, {5120});
+    for (size_t i = 0; i < 16; ++i) EXPECT_LT(glm::length(lw::dvec3(n[3 * i], n[3 * i + 1], n[3 * i + 2]) - lw::dvec3(0.6, 0, -0.8)), 0.02);
+}
+
+TEST_F(LoadTest, MeshoptErrorsNameTheView) {
+    const Grid g = grid();
+    const std::string v0 = "/bufferViews/0/extensions/EXT_meshopt_compression";
+    const std::string v1 = "/bufferViews/1/extensions/EXT_meshopt_compression";
+    std::vector<std::pair<json, std::string>> cases;
+    auto edit = [&](const std::string& problem, auto change) {
+        MeshoptFile f = grid_file(g);
+        json doc = grid_doc(f);
+        change(f, doc);
+        cases.push_back({doc, problem});
+    };
+    edit(v0 + ": cannot decode its ATTRIBUTES data (meshoptimizer error", [](MeshoptFile& f, json& d) {
+        f.streams.data[0] ^= 0xff;  // the header byte
+        d["buffers"][0] = data_buffer(f.streams);
+    });
+    edit(v0 + ": cannot decode its ATTRIBUTES data (meshoptimizer error", [](MeshoptFile&, json& d) {
+        d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteLength"] = 20;
+    });
+    edit(v1 + ": cannot decode its TRIANGLES data (meshoptimizer error", [](MeshoptFile& f, json& d) {
+        const size_t at = d["bufferViews"][1]["extensions"]["EXT_meshopt_compression"]["byteOffset"];
+        f.streams.data[at] ^= 0xff;
+        d["buffers"][0] = data_buffer(f.streams);
+    });
+    edit(v0 + ": claims 192 decoded bytes from 2 compressed ones, more than the codec can give", [](MeshoptFile&, json& d) {
+        d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteLength"] = 2;
+    });
+    edit(v0 + ": count x byteStride is 192, the bufferView's byteLength is 180",
+         [](MeshoptFile&, json& d) { d["bufferViews"][0]["byteLength"] = 180; });
+    edit(v0 + "/count: count 300000000 is not in [1, 2^28]",
+         [](MeshoptFile&, json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["count"] = 300000000; });
+    edit(v0 + "/byteStride: differs from the bufferView's byteStride 12",
+         [](MeshoptFile&, json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteStride"] = 16; });
+    edit(v0 + "/mode: mode must be ATTRIBUTES, TRIANGLES or INDICES, not 'FOO'",
+         [](MeshoptFile&, json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["mode"] = "FOO"; });
+    edit(v0 + "/byteStride: must be 8 for filter QUATERNION",
+         [](MeshoptFile&, json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["filter"] = "QUATERNION"; });
+    edit(v1 + "/filter: must be NONE for mode TRIANGLES",
+         [](MeshoptFile&, json& d) { d["bufferViews"][1]["extensions"]["EXT_meshopt_compression"]["filter"] = "EXPONENTIAL"; });
+    edit(v1 + "/count: must be a multiple of 3 for mode TRIANGLES",
+         [](MeshoptFile&, json& d) { d["bufferViews"][1]["extensions"]["EXT_meshopt_compression"]["count"] = 53; });
+    edit(v1 + "/byteStride: must be 2 or 4 for mode TRIANGLES",
+         [](MeshoptFile&, json& d) { d["bufferViews"][1]["extensions"]["EXT_meshopt_compression"]["byteStride"] = 1; });
+    edit(v0 + "/buffer: its compressed data is in /buffers/1, which has no uri",
+         [](MeshoptFile&, json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["buffer"] = 1; });
+    edit("/accessors/2: its data is in /buffers/1, which has no uri",  // no extension: the fallback is read
+         [](MeshoptFile&, json& d) { d["bufferViews"][2].erase("extensions"); });
+    for (size_t i = 0; i < cases.size(); ++i) {
+        const std::string path = write_json("case" + std::to_string(i) + ".gltf", cases[i].first);
+        const std::string e = load_error(path);
+        EXPECT_EQ(e.rfind(path + ": " + cases[i].second, 0), 0u) << i << ": " << e;
+    }
 }

@@ -15,22 +15,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#define STB_IMAGE_IMPLEMENTATION
-#define STB_IMAGE_STATIC
-#define STBI_ONLY_PNG
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-but-set-variable"
-#endif
-#include <stb/stb_image.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
-
 namespace fs = std::filesystem;
 using lw::dvec2;
 
@@ -66,17 +50,19 @@ struct Image {
     int a(int x, int y) const { return at(x, y)[3]; }
 };
 
-// Decodes PNG bytes with stb_image, insisting on 4 channels.
+// Decodes PNG bytes with the library's decoder (stb_image), insisting on
+// 8-bit RGBA (IHDR bit depth 8, colour type 6).
 Image decode(const std::vector<uint8_t>& png) {
     Image img;
-    int n = 0;
-    unsigned char* data = stbi_load_from_memory(png.data(), static_cast<int>(png.size()),
-                                                &img.w, &img.h, &n, 4);
-    EXPECT_NE(data, nullptr) << "PNG does not decode";
-    if (!data) return img;
-    EXPECT_EQ(n, 4);
-    img.px.assign(data, data + static_cast<size_t>(img.w) * img.h * 4);
-    stbi_image_free(data);
+    EXPECT_TRUE(png.size() > 25 && png[24] == 8 && png[25] == 6) << "not an 8-bit RGBA PNG";
+    try {
+        lw::Image d = lw::decode_png(png);
+        img.w = d.width;
+        img.h = d.height;
+        img.px = std::move(d.rgba);
+    } catch (const lw::Error& e) {
+        ADD_FAILURE() << "PNG does not decode: " << e.what();
+    }
     return img;
 }
 

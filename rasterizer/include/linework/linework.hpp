@@ -239,6 +239,18 @@ struct Color {
 // the basic 16 plus a few ("white", "black", "gray", ...). Throws lw::Error.
 Color parse_color(std::string_view text);
 
+// A per-kind override of a layer's stroke: an empty field keeps the layer's.
+struct KindStyle {
+    std::optional<Color> color;
+    std::optional<double> width_px;  // > 0
+};
+
+// How the drawing looks. The same Style gives the same picture in SVG and
+// PNG. A layer (hidden, then visible) is drawn as one or more sublayers:
+// first every line whose kind has no override, in the layer's colour and
+// width, then one sublayer for each kind with an override, in EdgeKind
+// order. Each sublayer is the union of its strokes: overlapping lines of
+// one sublayer do not darken each other, even with a translucent colour.
 struct Style {
     double stroke_px = 1.5;                 // visible stroke width
     Color visible{0, 0, 0, 255};
@@ -246,13 +258,22 @@ struct Style {
     double hidden_stroke_px = 1.0;
     std::vector<double> hidden_dash{4.0, 3.0};  // px, dash then gap ...
     std::optional<Color> background = Color{255, 255, 255, 255};  // none: transparent
+    // Overrides by EdgeKind (index = static_cast<int>(kind)); all empty by
+    // default. Hidden lines keep the hidden dash pattern.
+    KindStyle visible_kind[7];
+    KindStyle hidden_kind[7];
 };
 
 // SVG 1.1, viewBox="0 0 W H": <g id="hidden"> first, underneath (only when
-// the drawing has hidden lines), then <g id="visible">; round caps and joins.
-// Coordinates with 3 decimals, locale-independent.
+// the drawing has hidden lines), then <g id="visible">; round caps and joins;
+// each <polyline> has class="KIND"; a layer with per-kind overrides holds
+// one nested <g class="sublayer ..."> a sublayer. Lines in Drawing order
+// (edge id, then along the edge). Numbers: fixed notation, at most 3
+// decimals, trailing zeros and "-0" dropped, locale-independent.
 std::string svg_document(const Drawing& d, const Style& s);
-// PNG bytes (RGBA, 8 bit) of the same picture, antialiased.
+// PNG bytes (RGBA, 8 bit, straight alpha) of the same picture: area coverage
+// by 4x4 supersampling (16 samples a pixel, at ((i+0.5)/4, (j+0.5)/4)),
+// round caps and joins, the dash pattern running on along each polyline.
 std::vector<uint8_t> png_image(const Drawing& d, const Style& s);
 // JSON of conv. §6.
 std::string json_document(const Drawing& d);
@@ -260,5 +281,165 @@ std::string json_document(const Drawing& d);
 // Writes bytes to path through a temporary file in the same directory and
 // a rename, so that a failure leaves nothing behind and nothing clobbered.
 void write_file_atomic(const std::string& path, std::string_view bytes);
+
+// ================================================ teaching overlays --
+//
+// What `linework render --annotate` draws over a drawing to show the notes
+// at work (annotate.cpp). Each layer is one SVG group <g id="annotate-NAME">
+// on top of the visible lines, in the order given, and the same marks in
+// the PNG (labels use a seven-segment stroke font, not SVG text, so both
+// show the same). Coordinates are image pixels.
+//   vertices  a dot at each vertex in front of the near plane, and its index (problem 2)
+//   axes      the image rectangle, O (the image centre) and the paper axes e1, e2 (problem 1)
+//   splits    a tick across a drawn edge wherever it is cut (problem 3, and pierce points)
+//   rays      the midpoint of every piece tested by a ray: green visible, red hidden (problem 4)
+//   edges     each drawn edge's id: the "edge" key of --json, EDGE_ID of `linework explain edge`
+// A layer exists from the stage that makes it: edges from 2, splits from 3,
+// rays at 4 (RenderOptions::stage); before that it is left out.
+
+// Marks of one colour drawn as one union (overlaps do not darken).
+struct OverlayGroup {
+    Color color;
+    double width_px = 1.0;                  // stroke width of the polylines
+    double dot_px = 0.0;                    // diameter of the dots
+    std::vector<std::vector<dvec2>> lines;  // polylines, round caps and joins
+    std::vector<dvec2> dots;                // filled discs
+};
+struct OverlayLayer {
+    std::string name;                  // <g id="annotate-NAME">
+    std::vector<OverlayGroup> groups;  // drawn in order
+};
+struct AnnotateLayers {
+    bool vertices = false, axes = false, splits = false, rays = false, edges = false;
+};
+// "all", or a comma-separated list of vertices, axes, splits, rays, edges. Throws lw::Error.
+AnnotateLayers parse_annotate_layers(std::string_view list);
+// The layers for the drawing render(scene, cam, opt) makes; splits and
+// rays run stages 3-6 again to see the cuts and rays render() discards.
+std::vector<OverlayLayer> annotate(const Scene& scene, const Camera& cam, const RenderOptions& opt,
+                                   const AnnotateLayers& which);
+// One layer as SVG markup.
+std::string overlay_svg(const OverlayLayer& layer);
+// svg_document and png_image with the overlay layers drawn last, on top.
+std::string svg_document(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays);
+std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays);
+
+// ===================================================== comparing drawings --
+//
+// What `linework diff` does, for golden tests in C++ without a process.
+// Every function here throws lw::Error (one line naming the file) on input
+// it cannot read; a difference is never an error, it is in the result.
+// Results are plain values. Deterministic: no threads, no hashing order.
+
+// A decoded image: RGBA, 8 bits a channel, straight alpha, rows top down.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba;  // width * height * 4 bytes
+};
+
+// Decodes PNG bytes (any colour type and depth; 16-bit is reduced to 8,
+// grey and palette expanded to RGBA). `name` is used in error messages.
+Image decode_png(const std::vector<uint8_t>& bytes, const std::string& name = "PNG");
+// Reads and decodes a PNG file.
+Image read_png(const std::string& path);
+// Encodes an image as PNG bytes, the encoder png_image() uses.
+std::vector<uint8_t> encode_png(const Image& img);
+
+// PNG against PNG, after pixelmatch (mapbox): the distance of two pixels is
+// their YIQ colour difference, d = sqrt(|dY2 0.5053 + dI2 0.299 + dQ2
+// 0.1957| / 35215) in [0, 1] (0 equal; black against white is 0.966),
+// translucent pixels first blended over white. A pixel differs when d >
+// threshold, unless it is antialiasing (it has both a darker and a brighter
+// neighbour, at most two equal ones, and its darkest or brightest neighbour
+// has three or more equal neighbours in both images) or, with tolerance_px
+// >= 1, unless each image has a colour within threshold of the other's
+// pixel at most tolerance_px pixels away (Euclidean).
+struct ImageDiffOptions {
+    double threshold = 0.1;     // in [0, 1]; pixelmatch's default
+    double tolerance_px = 0.5;  // below 1: pixels compared in place only
+    bool include_aa = false;    // true: antialiasing pixels count as differences
+};
+
+struct ImageDiff {
+    bool size_mismatch = false;  // nothing else is compared then
+    int width = 0, height = 0;   // of the expected image
+    int actual_width = 0, actual_height = 0;
+    size_t different = 0;        // pixels that differ
+    size_t antialiased = 0;      // over the threshold but taken as antialiasing
+    size_t forgiven = 0;         // over the threshold but matched within tolerance_px
+    // Bounding box of the differing pixels, x0 <= x < x1, y0 <= y < y1;
+    // all 0 when there are none.
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    // Distance d over the pixels that look different from the background
+    // (the expected image's most frequent colour; both blended over white)
+    // in one image or the other: mean, 99th percentile and maximum; `ink`
+    // is how many such pixels there are.
+    size_t ink = 0;
+    double mean = 0.0, p99 = 0.0, max = 0.0;
+    // The expected image faded to 10% grey over white, differing pixels red,
+    // antialiasing pixels yellow, forgiven ones orange. Empty on a size mismatch.
+    Image image;
+    bool equal() const { return !size_mismatch && different == 0; }
+};
+ImageDiff diff_images(const Image& expected, const Image& actual, const ImageDiffOptions& opt = {});
+
+// Reads a drawing back: the JSON of conv. 6 (json_document's) or an SVG of
+// svg_document's (polylines of <g id="visible"> and <g id="hidden">, class =
+// kind; other groups are ignored). Fills camera.width/height and lines
+// (kind, visible, points; edge from JSON when present, else the line's
+// index). Which format: by the first non-blank character, '{' or '<'.
+Drawing read_drawing(const std::string& path);
+Drawing parse_drawing(const std::string& text, const std::string& name);
+
+// Drawing against drawing, by geometry, separately for each (kind,
+// visibility): each polyline is sampled every 0.5 px (ends included) and
+// each sample looks for the nearest segment of the other drawing with the
+// same kind and visibility. Lines may be split or merged differently. A line
+// of EXPECTED is
+//   ok       when every sample has a counterpart within tolerance_px,
+//   partial  when more than half have one (it got shorter or longer),
+//   moved    when at most half have one, but more than half within
+//            moved_factor * tolerance_px,
+//   missing  otherwise;
+// the lines of ACTUAL are judged the same way against EXPECTED (partial,
+// moved, and "extra" for missing).
+struct LineDiffOptions {
+    double tolerance_px = 0.5;  // > 0
+    double moved_factor = 4.0;  // >= 1
+};
+
+// One line that is not ok, of either drawing.
+struct LineIssue {
+    enum class What : uint8_t { missing, extra, moved, partial } what = What::missing;
+    bool in_expected = true;     // which drawing it is a line of
+    size_t index = 0;            // its index in that drawing's lines
+    EdgeKind kind = EdgeKind::wire;
+    bool visible = true;
+    double length_px = 0.0;
+    double unmatched_px = 0.0;   // length of its samples with no counterpart within tolerance
+    dvec2 first{0.0};            // its first point
+};
+
+// Counts for one (kind, visibility) present in either drawing.
+struct LineGroup {
+    EdgeKind kind = EdgeKind::wire;
+    bool visible = true;
+    size_t expected = 0, actual = 0;  // lines
+    size_t missing = 0, extra = 0;
+    size_t moved = 0, moved_actual = 0;      // moved lines of EXPECTED, of ACTUAL
+    size_t partial = 0, partial_actual = 0;
+    bool equal() const { return missing + extra + moved + moved_actual + partial + partial_actual == 0; }
+};
+
+struct LineDiff {
+    bool size_mismatch = false;    // image sizes differ (lines are still compared)
+    std::vector<LineGroup> groups; // by kind, visible before hidden
+    std::vector<LineIssue> issues; // EXPECTED's lines in order, then ACTUAL's
+    // Totals over the groups; moved and partial count max(expected side,
+    // actual side) per group, so one shifted line counts once.
+    size_t missing = 0, extra = 0, moved = 0, partial = 0;
+    bool equal() const { return !size_mismatch && missing + extra + moved + partial == 0; }
+};
+LineDiff diff_drawings(const Drawing& expected, const Drawing& actual, const LineDiffOptions& opt = {});
 
 }  // namespace lw
