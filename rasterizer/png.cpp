@@ -1,14 +1,16 @@
 // PNG output: our own antialiased stroke rasterizer drawing what the SVG
 // says (round caps and joins, dashed hidden layer), encoded with zlib.
 //
-// A layer (hidden, then visible) is the union of capsules: one around every
-// drawn piece of every segment (a whole segment when solid, each dash's
-// share of it when dashed). Coverage is area coverage by 4x4 supersampling,
-// samples at ((i+0.5)/4, (j+0.5)/4) in each pixel; a pixel's coverage is
-// the fraction of its 16 samples inside ANY capsule of the layer, kept as a
-// 16-bit mask per pixel. Capsules are scan-converted exactly: for each
-// sample row the capsule's cross-section is an interval (it is convex), and
-// the samples inside it are set as runs of bits.
+// A layer (hidden, then visible) is drawn as sublayers, one a style, in
+// the SVG's order (sublayers.hpp). A sublayer is the union of capsules: one
+// around every drawn piece of every segment (a whole segment when solid,
+// each dash's share of it when dashed). Coverage is area coverage by 4x4
+// supersampling, samples at ((i+0.5)/4, (j+0.5)/4) in each pixel; a
+// pixel's coverage is the fraction of its 16 samples inside ANY capsule of
+// the sublayer, kept as a 16-bit mask per pixel. Capsules are
+// scan-converted exactly: for each sample row the capsule's cross-section
+// is an interval (it is convex), and the samples inside it are set as runs
+// of bits.
 #include <linework/linework.hpp>
 
 #include "sublayers.hpp"

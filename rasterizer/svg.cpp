@@ -1,4 +1,5 @@
-// SVG output: the drawing as two groups of polylines (conv. §6).
+// SVG output: the drawing as two groups of polylines (conv. §6), with a
+// nested group a sublayer when kinds have their own style (sublayers.hpp).
 #include <linework/linework.hpp>
 
 #include "sublayers.hpp"

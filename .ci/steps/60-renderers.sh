@@ -86,7 +86,8 @@ for broken in missing moved; do
     if compare golden/cube.png "$tmp/$broken.$r.png" "cube, line $broken / $r"; then
       echo "renderers: the check did not notice a $broken line"; exit 1
     fi
+    echo "  rejected, as it must be"
   done
 done
 echo "renderers: rsvg and Chromium draw every golden SVG as our PNG; a missing or moved line fails"
-rm -rf "$tmp"
+[ -n "${KEEP:-}" ] && echo "files kept in $tmp" || rm -rf "$tmp"
