@@ -176,6 +176,15 @@ def main():
     g.node(camera=c, translation=list(eye), rotation=look_at_rotation(eye, (-0.3, 0.2, -0.8)))
     g.write("assets/torus.gltf")
 
+    # fins: three panels sharing one edge (a nonmanifold edge) beside a box.
+    g = Gltf()
+    P = [(0, 0, 0), (0, 1.2, 0), (1, 0, 0), (1, 1.2, 0), (-0.5, 0, 0.866), (-0.5, 1.2, 0.866),
+         (-0.5, 0, -0.866), (-0.5, 1.2, -0.866)]
+    T = [(0, 2, 3), (0, 3, 1), (0, 1, 5), (0, 5, 4), (0, 6, 7), (0, 7, 1)]
+    g.node(mesh=g.mesh(P, T, name="fins"))
+    g.node(mesh=g.mesh(*box((-0.3, 0, -0.3), (0.3, 0.5, 0.3)), name="block"), translation=[1.4, 0, 0.6])
+    g.write("assets/fins.gltf")
+
     # lines: drawn line primitives (axes) around a cube; lines never hide anything.
     g = Gltf()
     P, T = box()
