@@ -46,7 +46,7 @@ std::string extension(const std::string& path) {
 
 struct RenderArgs {
     std::string input, json, size, eye, target, up, edges = "feature", hidden = "none", background = "white";
-    std::vector<std::string> outputs;
+    std::vector<std::string> outputs, kind_styles;
     std::string annotate;  // --annotate: overlay layers ("" with the flag: all)
     double fov = 0, ortho = 0, near = 0, crease = 30, stroke = 1.5;
     int camera = 0, threads = 0, stage = 4;
@@ -67,6 +67,34 @@ void print_stats(const lw::RenderStats& s, double load_s, double write_s) {
                  s.drawn_in_view, s.outline_edges, s.seconds_index, s.seconds_split_visibility, s.crossings,
                  s.crossings_behind, s.pierces, s.band_cuts, s.pieces, s.rays,
                  write_s, s.polylines, s.points);
+}
+
+// "[hidden:]KIND=COLOR[,WIDTH]" -> that kind's colour and width, visible or hidden.
+void apply_kind_style(const std::string& spec, lw::Style& style) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos) throw UsageError("--kind-style wants [hidden:]KIND=COLOR[,WIDTH], not '" + spec + "'");
+    std::string kind = spec.substr(0, eq), value = spec.substr(eq + 1);
+    const bool hidden = kind.rfind("hidden:", 0) == 0;
+    if (hidden) kind = kind.substr(7);
+    int index = -1;
+    for (int k = 0; k < 7; ++k)
+        if (kind == lw::kind_name(lw::EdgeKind(k))) index = k;
+    if (index < 0) throw UsageError("--kind-style: no edge kind '" + kind + "' (boundary, nonmanifold, silhouette, crease, line, intersection, wire)");
+    lw::KindStyle& ks = (hidden ? style.hidden_kind : style.visible_kind)[index];
+    const auto comma = value.find(',');
+    try {
+        ks.color = lw::parse_color(value.substr(0, comma));
+    } catch (const lw::Error& e) {
+        throw UsageError(std::string("--kind-style: ") + e.what());
+    }
+    if (comma != std::string::npos) {
+        char* end = nullptr;
+        const std::string w = value.substr(comma + 1);
+        const double width = std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0' || !(width > 0.0 && width <= 100.0))
+            throw UsageError("--kind-style: width must be a number of pixels in (0, 100], not '" + w + "'");
+        ks.width_px = width;
+    }
 }
 
 int run_render(const RenderArgs& a, const CLI::App& cmd) {
@@ -94,6 +122,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
         if (extension(o) != "svg" && extension(o) != "png")
             throw UsageError("-o " + o + ": cannot tell the format (use a .svg or .png name)");
     lw::Style style;
+    for (const std::string& k : a.kind_styles) apply_kind_style(k, style);
     style.stroke_px = a.stroke;
     style.hidden_stroke_px = a.stroke * (2.0 / 3.0);
     style.hidden_dash = {4.0 * style.hidden_stroke_px, 3.0 * style.hidden_stroke_px};
@@ -181,6 +210,9 @@ void add_render_options(CLI::App& r, RenderArgs& a) {
     r.add_option("--crease", a.crease, "crease angle in degrees (default 30)")->check(CLI::Range(0.0, 180.0));
     r.add_option("--hidden", a.hidden, "none (default) or dashed")->check(CLI::IsMember({"none", "dashed"}));
     r.add_option("--stroke", a.stroke, "stroke width in pixels (default 1.5)")->check(CLI::Range(0.01, 100.0));
+    r.add_option("--kind-style", a.kind_styles,
+                 "colour and width of one edge kind: [hidden:]KIND=COLOR[,WIDTH] (repeatable),\n"
+                 "e.g. --kind-style crease=#888888,0.8 --kind-style hidden:silhouette=red");
     r.add_option("--background", a.background, "background colour (#rrggbb, a name) or none (default white)");
     r.add_flag("--brute", a.brute, "reference path: test every pair, no grids (slow)");
     r.add_option("--threads", a.threads, "worker threads (default 0: all cores); output is the same for any N")

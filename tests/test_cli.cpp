@@ -78,3 +78,19 @@ TEST(Cli, FailuresExitOneAndLeaveNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, KindStyleColoursOneKind) {
+    const fs::path d = lwtest::scratch_dir("kindstyle");
+    const lwtest::Run r = linework("render " + kCube + " --eye 3,2,4 --kind-style crease=#0077cc,2.5 -o " +
+                                       (d / "a.svg").string(), d);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string svg = lwtest::slurp(d / "a.svg");
+    EXPECT_NE(svg.find("#0077cc"), std::string::npos);
+    EXPECT_NE(svg.find("2.5"), std::string::npos);
+    EXPECT_EQ(linework("render " + kCube + " --kind-style crease=#0077cc,0 -o " + (d / "b.svg").string(), d).status, 2);
+    EXPECT_FALSE(fs::exists(d / "b.svg"));
+}
+
+}  // namespace
