@@ -12,28 +12,12 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "view_options.hpp"
 #include "linework/linework.hpp"
 
 namespace {
 
 using lwcli::UsageError;
-
-// "X,Y,Z" -> dvec3, finite.
-lw::dvec3 parse_vec3(const std::string& flag, const std::string& text) {
-    double v[3];
-    char tail;
-    if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3 ||
-        !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-        throw UsageError(flag + " wants three finite numbers X,Y,Z, not '" + text + "'");
-    return {v[0], v[1], v[2]};
-}
-
-// "WxH" -> positive width and height.
-void parse_size(const std::string& text, int& w, int& h) {
-    char tail;
-    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w <= 0 || h <= 0 || w > 16384 || h > 16384)
-        throw UsageError("--size wants WxH with 1 <= W, H <= 16384, not '" + text + "'");
-}
 
 std::string extension(const std::string& path) {
     const auto dot = path.find_last_of('.');
@@ -45,12 +29,13 @@ std::string extension(const std::string& path) {
 }
 
 struct RenderArgs {
-    std::string input, json, size, eye, target, up, edges = "feature", hidden = "none", background = "white";
+    std::string input, json, edges = "feature", hidden = "none", background = "white";
+    lwcli::ViewArgs view;
     std::vector<std::string> outputs, kind_styles;
     std::string annotate;  // --annotate: overlay layers ("" with the flag: all)
-    double fov = 0, ortho = 0, near = 0, crease = 30, stroke = 1.5;
-    int camera = 0, threads = 0, stage = 4;
-    bool left_handed = false, brute = false, stats = false;
+    double crease = 30, stroke = 1.5;
+    int threads = 0, stage = 4;
+    bool brute = false, stats = false;
 };
 
 void print_stats(const lw::RenderStats& s, double load_s, double write_s) {
@@ -101,22 +86,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
     using Clock = std::chrono::steady_clock;
     auto given = [&](const char* name) { return cmd.count(name) > 0; };
     // Everything the user typed is checked before any work starts.
-    lw::ViewRequest view;
-    if (given("--size")) {
-        int w, h;
-        parse_size(a.size, w, h);
-        view.width = w;
-        view.height = h;
-    }
-    if (given("--eye")) view.eye = parse_vec3("--eye", a.eye);
-    if (given("--target")) view.target = parse_vec3("--target", a.target);
-    if (given("--up")) view.up = parse_vec3("--up", a.up);
-    if (given("--fov")) view.fov_deg = a.fov;
-    if (given("--ortho")) view.ortho = a.ortho;
-    if (given("--near")) view.near = a.near;
-    if (given("--camera")) view.camera = a.camera;
-    view.left_handed = a.left_handed;
-    if (given("--fov") && given("--ortho")) throw UsageError("--fov and --ortho exclude each other");
+    const lw::ViewRequest view = lwcli::view_request(a.view, cmd);
     if (a.outputs.empty() && a.json.empty()) throw UsageError("nothing to write: give -o OUT.svg|OUT.png or --json OUT.json");
     for (const std::string& o : a.outputs)
         if (extension(o) != "svg" && extension(o) != "png")
@@ -194,17 +164,7 @@ void add_render_options(CLI::App& r, RenderArgs& a) {
     r.add_option("input", a.input, "glTF file (.gltf or .glb)")->required();
     r.add_option("-o,--output", a.outputs, "output drawing, .svg or .png (repeatable)");
     r.add_option("--json", a.json, "write the drawing's lines as JSON (CONVENTIONS.md section 6)");
-    r.add_option("--size", a.size, "image size WxH in pixels (default: camera aspect x 768, else 1024x768)");
-    r.add_option("--eye", a.eye, "camera position X,Y,Z (default: the file's camera, else a 3/4 view)");
-    r.add_option("--target", a.target, "point looked at X,Y,Z (default: bounding-box centre)");
-    r.add_option("--up", a.up, "up hint X,Y,Z (default 0,1,0)");
-    r.add_option("--fov", a.fov, "vertical field of view in degrees (default 45)")->check(CLI::Range(1e-6, 179.999));
-    r.add_option("--ortho", a.ortho, "orthographic camera with this half-height (scene units)")
-        ->check(CLI::PositiveNumber);
-    r.add_option("--camera", a.camera, "use the N-th camera of the file (from 0)")->check(CLI::NonNegativeNumber);
-    r.add_option("--near", a.near, "near distance (default: camera znear, else 1e-4 of the scene diagonal)")
-        ->check(CLI::PositiveNumber);
-    r.add_flag("--left-handed", a.left_handed, "left-handed frame: e3 = +t (same picture, d changes sign)");
+    lwcli::add_view_options(r, a.view);  // --size --eye --target --up --fov --ortho --camera --near --left-handed
     r.add_option("--edges", a.edges, "feature (default) or all (also wire edges)")
         ->check(CLI::IsMember({"feature", "all"}));
     r.add_option("--crease", a.crease, "crease angle in degrees (default 30)")->check(CLI::Range(0.0, 180.0));
