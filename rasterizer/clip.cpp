@@ -2,6 +2,7 @@
 // 3-D at the near plane s = s_min before projection, then its image is cut
 // to the image rectangle.
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -68,5 +69,41 @@ double t_of(const Camera& cam, const ClippedEdge& e, double tau) {
 dvec3 point_at(const Camera& cam, const ClippedEdge& e, double tau) { return e.A + (e.B - e.A) * t_of(cam, e, tau); }
 
 double depth_at(const Camera& cam, const ClippedEdge& e, double tau) { return e.sA + (e.sB - e.sA) * t_of(cam, e, tau); }
+
+// Orthographic: a triangle crossing the plane s = 0 hides only with its part
+// in front (conv. 5), so its cut by that plane bounds what it hides: an
+// outline of its own. (In perspective the cut projects to infinity.)
+static void eye_plane_cuts(const Scene& scene, const Camera& cam, std::vector<ClippedEdge>& outlines) {
+    for (const Triangle& T : scene.triangles) {
+        double s[3];
+        for (int k = 0; k < 3; ++k) s[k] = view_distance(cam.frame, scene.positions[T.v[k]]);
+        if (!(std::min({s[0], s[1], s[2]}) < 0.0 && std::max({s[0], s[1], s[2]}) > 0.0)) continue;
+        dvec3 cut[2];
+        int n = 0;
+        for (int k = 0; k < 3 && n < 2; ++k) {
+            const int j = (k + 1) % 3;
+            const dvec3 P = scene.positions[T.v[k]], Q = scene.positions[T.v[j]];
+            if (s[k] == 0.0) cut[n++] = P;                                        // a corner on the plane
+            else if ((s[k] < 0.0) != (s[j] < 0.0) && s[j] != 0.0) cut[n++] = P + (Q - P) * (s[k] / (s[k] - s[j]));
+        }
+        ClippedEdge c;
+        if (n == 2 && clip_segment(cam, cut[0], cut[1], kNoEdge, -HUGE_VAL, 1.0, c)) outlines.push_back(c);
+    }
+}
+
+// Stage 4: drawn edges clipped at s = near and to the image; outline edges
+// clipped just in front of the eye (occluders are not near-clipped).
+void clip_all(const Scene& scene, const Camera& cam, const EdgeSet& edges, double diagonal,
+              std::vector<ClippedEdge>& drawn, std::vector<ClippedEdge>& outlines) {
+    const double s_eye = 1e-9 * diagonal;
+    for (uint32_t i = 0; i < edges.edges.size(); ++i) {
+        const Edge& e = edges.edges[i];
+        ClippedEdge c;
+        if (e.drawn && clip_edge(scene, cam, e, i, cam.near, 0.0, c) && c.pa != c.pb && c.tau1 > c.tau0)
+            drawn.push_back(c);
+        if (e.outline && clip_edge(scene, cam, e, i, s_eye, 1.0, c)) outlines.push_back(c);
+    }
+    if (cam.orthographic) eye_plane_cuts(scene, cam, outlines);
+}
 
 }  // namespace lw

@@ -12,41 +12,17 @@
 
 namespace lw::explain {
 
+// render.cpp's stage 4, through the same clip_all.
 std::vector<ClippedEdge> drawn_segments(const Scene& scene, const Camera& cam, const EdgeSet& edges) {
-    std::vector<ClippedEdge> out;  // as render.cpp's clip_all
-    for (uint32_t i = 0; i < edges.edges.size(); ++i) {
-        ClippedEdge c;
-        if (edges.edges[i].drawn && clip_edge(scene, cam, edges.edges[i], i, cam.near, 0.0, c) && c.pa != c.pb &&
-            c.tau1 > c.tau0)
-            out.push_back(c);
-    }
-    return out;
+    std::vector<ClippedEdge> drawn, outlines;
+    clip_all(scene, cam, edges, scene_bounds(scene).diagonal(), drawn, outlines);
+    return drawn;
 }
 
 std::vector<ClippedEdge> outline_segments(const Scene& scene, const Camera& cam, const EdgeSet& edges) {
-    std::vector<ClippedEdge> out;  // as render.cpp's clip_all and eye_plane_cuts
-    const double s_eye = 1e-9 * scene_bounds(scene).diagonal();
-    for (uint32_t i = 0; i < edges.edges.size(); ++i) {
-        ClippedEdge c;
-        if (edges.edges[i].outline && clip_edge(scene, cam, edges.edges[i], i, s_eye, 1.0, c)) out.push_back(c);
-    }
-    if (!cam.orthographic) return out;
-    for (const Triangle& T : scene.triangles) {  // orthographic: the occluders' cuts by s = 0
-        double s[3];
-        for (int k = 0; k < 3; ++k) s[k] = view_distance(cam.frame, scene.positions[T.v[k]]);
-        if (!(std::min({s[0], s[1], s[2]}) < 0.0 && std::max({s[0], s[1], s[2]}) > 0.0)) continue;
-        dvec3 cut[2];
-        int n = 0;
-        for (int k = 0; k < 3 && n < 2; ++k) {
-            const int j = (k + 1) % 3;
-            const dvec3 P = scene.positions[T.v[k]], Q = scene.positions[T.v[j]];
-            if (s[k] == 0.0) cut[n++] = P;
-            else if ((s[k] < 0.0) != (s[j] < 0.0) && s[j] != 0.0) cut[n++] = P + (Q - P) * (s[k] / (s[k] - s[j]));
-        }
-        ClippedEdge c;
-        if (n == 2 && clip_segment(cam, cut[0], cut[1], kNoEdge, -HUGE_VAL, 1.0, c)) out.push_back(c);
-    }
-    return out;
+    std::vector<ClippedEdge> drawn, outlines;
+    clip_all(scene, cam, edges, scene_bounds(scene).diagonal(), drawn, outlines);
+    return outlines;
 }
 
 namespace {

@@ -50,6 +50,12 @@ bool clip_segment(const Camera& cam, dvec3 A, dvec3 B, uint32_t id, double s_min
 // Edge id of outline segments that are no edge (an occluder's cut by s = 0).
 inline constexpr uint32_t kNoEdge = 0xffffffffu;
 
+// Stage 4 for the whole scene: drawn edges clipped at s = near and to the
+// image; outline edges clipped just in front of the eye (occluders are not
+// near-clipped), plus, orthographic, the occluders' cuts by s = 0.
+void clip_all(const Scene& scene, const Camera& cam, const EdgeSet& edges, double diagonal,
+              std::vector<ClippedEdge>& drawn, std::vector<ClippedEdge>& outlines);
+
 // The 3-D point at 2-D parameter tau of pa->pb (perspective is projective:
 // tau is not the 3-D parameter).
 dvec3 point_at(const Camera& cam, const ClippedEdge& e, double tau);
