@@ -4,6 +4,7 @@
 // The cuts are split_edge's and the verdicts is_hidden's, the renderer's
 // own; the causes are found by tracing the same tests edge by edge.
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -92,8 +93,11 @@ void trace_pierces(Report& r, const Scene& scene, const Camera& cam, const EdgeS
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
     Line& t = r.table("pierces", {"triangle", "t on AB", "τ", "(α1, α2, α3)"}, {"triangle", "t", "tau", "alphas"});
-    for (size_t k = 0; k < occ.item_count(); ++k) {
-        const OccItem& it = occ.item(uint32_t(k));
+    std::vector<uint32_t> by_triangle(occ.item_count());  // (items may be ranked by depth)
+    std::iota(by_triangle.begin(), by_triangle.end(), 0u);
+    std::sort(by_triangle.begin(), by_triangle.end(), [&](uint32_t a, uint32_t b) { return occ.item(a).tri < occ.item(b).tri; });
+    for (const uint32_t k : by_triangle) {
+        const OccItem& it = occ.item(k);
         if (std::find(inc, inc + edge.incident_count, it.tri) != inc + edge.incident_count) continue;
         const Triangle& T = scene.triangles[it.tri];
         const RayHit h = ray_triangle_within(e.A, e.B - e.A, it.Q1, scene.positions[T.v[1]], scene.positions[T.v[2]],

@@ -9,11 +9,19 @@
 
 namespace lw {
 
+std::vector<IntersectionSeg> find_intersection_segments(const Scene& scene, double diagonal, double min_angle_deg,
+                                                        bool within_surface, int threads) {
+    // conv. 5's contact tolerance: touching is no crossing.
+    return intersection_segments(scene, 1e-5 * diagonal, threads, min_angle_deg, within_surface);
+}
+
 size_t append_intersection_edges(const Scene& scene, double diagonal, double min_angle_deg, bool within_surface,
                                  int threads, EdgeSet& edges) {
-    // The pieces, with conv. 5's contact tolerance: touching is no crossing.
-    const std::vector<IntersectionSeg> segs =
-        intersection_segments(scene, 1e-5 * diagonal, threads, min_angle_deg, within_surface);
+    return append_intersection_edges(scene, find_intersection_segments(scene, diagonal, min_angle_deg, within_surface, threads),
+                                     edges);
+}
+
+size_t append_intersection_edges(const Scene& scene, const std::vector<IntersectionSeg>& segs, EdgeSet& edges) {
     if (segs.empty()) return 0;
     // Their ends, each distinct point once, in lexicographic order: the
     // pieces of one line meet at bit-identical points, which then share a

@@ -49,4 +49,34 @@ size_t parallel_chunks(size_t n, int threads, size_t chunk_size, Body&& body) {
     return chunks;
 }
 
+// a(workers) and b(workers) at once, each with every worker (so the one
+// that ends last has them all), or with one worker a then b. Each is
+// deterministic for any worker count, so the pair is too; an exception from
+// either is rethrown after both end.
+template <class A, class B>
+void side_by_side(int threads, A&& a, B&& b) {
+    const int n = worker_count(threads);
+    if (n < 2) {
+        a(1);
+        b(1);
+        return;
+    }
+    std::exception_ptr b_error;
+    std::thread other([&] {
+        try {
+            b(n);
+        } catch (...) {
+            b_error = std::current_exception();
+        }
+    });
+    try {
+        a(n);
+    } catch (...) {
+        other.join();
+        throw;
+    }
+    other.join();
+    if (b_error) std::rethrow_exception(b_error);
+}
+
 }  // namespace lw

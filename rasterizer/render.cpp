@@ -134,26 +134,40 @@ void unsplit(const EdgeSet& edges, const std::vector<ClippedEdge>& drawn, Drawin
                            edges.edges[e.edge].kind, e.edge});
 }
 
+// Stage 3: the edges and their kinds on half of the workers, the
+// intersection lines (they need only the scene) on the other half, side by
+// side; then the lines appended after the other edges. `then(edges,
+// workers)` runs on the edges' side as soon as they are built.
+template <class Then>
+EdgeSet edges_beside_intersections(const Scene& scene, const Camera& cam, double diagonal, const RenderOptions& opt,
+                                   RenderStats& st, Then&& then) {
+    auto timed = [](double& seconds, auto&& stage) { const auto t0 = Clock::now(); stage(); seconds = since(t0); };
+    EdgeSet edges;
+    std::vector<IntersectionSeg> segs;
+    side_by_side(opt.threads, [&](int workers) {
+        timed(st.seconds_edges, [&] {
+            edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges, workers);                              // edges
+            if (opt.settle_in_face)
+                st.in_face_edges = settle_in_face_edges(scene, cam, diagonal, opt.crease_deg, opt.all_edges, edges, workers);  // not in a face
+        });
+        then(edges, workers);
+    }, [&](int workers) {
+        if (opt.intersections)
+            timed(st.seconds_intersections, [&] {
+                segs = find_intersection_segments(scene, diagonal, opt.intersection_min_angle_deg,
+                                                  opt.intersections_within_surface, workers);                      // where parts cross
+            });
+    });
+    st.intersection_segments = append_intersection_edges(scene, segs, edges);
+    return edges;
+}
+
 }  // namespace
 
-// Stage 3: the edges, their kinds, then the intersection lines after them.
 EdgeSet render_edges(const Scene& scene, const Camera& cam, double diagonal, const RenderOptions& opt,
                      RenderStats* stats) {
     RenderStats ignored;
-    RenderStats& st = stats ? *stats : ignored;
-    auto timed = [](double& seconds, auto&& stage) { const auto t0 = Clock::now(); stage(); seconds = since(t0); };
-    EdgeSet edges;
-    timed(st.seconds_edges, [&] {
-        edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges, opt.threads);                              // edges
-        if (opt.settle_in_face)
-            st.in_face_edges = settle_in_face_edges(scene, cam, diagonal, opt.crease_deg, opt.all_edges, edges, opt.threads);  // not in a face
-    });
-    if (opt.intersections)
-        timed(st.seconds_intersections, [&] {
-            st.intersection_segments = append_intersection_edges(scene, diagonal, opt.intersection_min_angle_deg,
-                                                                 opt.intersections_within_surface, opt.threads, edges);                             // where parts cross
-        });
-    return edges;
+    return edges_beside_intersections(scene, cam, diagonal, opt, stats ? *stats : ignored, [](const EdgeSet&, int) {});
 }
 
 // The pipeline. Each line is a stage; `timed` records its seconds for --stats.
@@ -166,20 +180,22 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         finish_stats({}, 0, 0, scene, d);
         return d;
     }
-    const EdgeSet edges = render_edges(scene, cam, diagonal, opt, &d.stats);  // edges, kinds, intersection lines
+    Occluders occ;
+    const bool hide = opt.stage >= 3;
+    const EdgeSet edges = edges_beside_intersections(scene, cam, diagonal, opt, d.stats, [&](const EdgeSet& e, int workers) {
+        if (hide) timed(d.stats.seconds_index, [&] { occ = build_occluders(scene, cam, diagonal, opt.brute, workers, e.drawn_count()); });  // what hides them
+    });                                                                                         // edges, kinds, intersection lines
     std::vector<ClippedEdge> drawn, outline_segs;
     timed(d.stats.seconds_clip, [&] { clip_all(scene, cam, edges, diagonal, drawn, outline_segs); });  // clip
-    if (opt.stage == 2) {  // --stage 2: no hidden-line removal
+    if (!hide) {  // --stage 2: no hidden-line removal
         unsplit(edges, drawn, d);
         finish_stats(edges, drawn.size(), 0, scene, d);
         return d;
     }
     Outlines outlines;
-    Occluders occ;
-    timed(d.stats.seconds_index, [&] {
-        outlines = index_outlines(std::move(outline_segs), cam, opt.brute);                          // what cuts edges
-        occ = build_occluders(scene, cam, diagonal, opt.brute, opt.threads, drawn.size());           // what hides them
-    });
+    double seconds_outlines = 0;
+    timed(seconds_outlines, [&] { outlines = index_outlines(std::move(outline_segs), cam, opt.brute); });  // what cuts edges
+    d.stats.seconds_index += seconds_outlines;
     timed(d.stats.seconds_split_visibility, [&] { split_and_test(scene, cam, edges, drawn, outlines, occ, opt, d); });  // split, visibility, merge
     if (opt.drop_duplicates && opt.stage >= 4) d.stats.duplicate_lines = drop_duplicate_strokes(d.lines);            // no stroke twice
     finish_stats(edges, drawn.size(), outlines.segs.size(), scene, d);

@@ -88,6 +88,26 @@ struct GapInFront {
     }
 };
 
+// Where gap(t) reaches tol between t_c (gap 0) and t_end (gap >= tol),
+// by bisection (at most 60 halvings): the last t tested with gap >= tol.
+template <class Gap>
+double bisect_band_end(double t_c, double t_end, double tol, Gap&& gap) {
+    double lo = t_c, hi = t_end;  // gap - tol < 0 at lo, >= 0 at hi
+    bool lo_tested = false;
+    for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        // Once mid repeats an end already tested, every later step repeats it too.
+        if (mid == hi || (mid == lo && lo_tested)) break;
+        if (gap(mid) >= tol) {
+            hi = mid;
+        } else {
+            lo = mid;
+            lo_tested = true;
+        }
+    }
+    return hi;
+}
+
 // conv. 5: a face met within near_touch of P does not hide P, so past the
 // point t_c where the edge crosses the occluder's plane P stays visible until
 // the face is near_touch in front of it. At a grazing angle that is far from
@@ -117,20 +137,8 @@ void touch_band_splits(const Camera& cam, const ClippedEdge& e, const OccItem& i
     const GapInFront gap_in_front{cam, it};
     for (double t_end : {t_lo, t_hi}) {
         if (!(gap_in_front(e.A + (e.B - e.A) * t_end) >= tol)) continue;  // no band edge on this side
-        double lo = t_c, hi = t_end;  // gap - tol < 0 at lo, >= 0 at hi
-        bool lo_tested = false;
-        for (int i = 0; i < 60; ++i) {
-            const double mid = 0.5 * (lo + hi);
-            // Once mid repeats an end already tested, every later step repeats it too.
-            if (mid == hi || (mid == lo && lo_tested)) break;
-            if (gap_in_front(e.A + (e.B - e.A) * mid) >= tol) {
-                hi = mid;
-            } else {
-                lo = mid;
-                lo_tested = true;
-            }
-        }
-        const double tau = tau_of(cam, e, hi);
+        const double t = bisect_band_end(t_c, t_end, tol, [&](double u) { return gap_in_front(e.A + (e.B - e.A) * u); });
+        const double tau = tau_of(cam, e, t);
         if (tau > e.tau0 && tau < e.tau1) {
             taus.push_back(tau);
             ++counts.band_cuts;
@@ -234,7 +242,7 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
         }
         touch_band_splits(cam, e, it, scene.positions[T.v[1]], scene.positions[T.v[2]], occ.near_touch, lam, taus,
                           counts);
-    });
+    }, s_hi);
     std::sort(taus.begin(), taus.end());
     taus.erase(std::unique(taus.begin(), taus.end()), taus.end());
 }

@@ -3,10 +3,12 @@
 // strings them together.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "intersect.hpp"
 #include "linework/linework.hpp"
 
 namespace lw {
@@ -32,6 +34,12 @@ struct EdgeSet {
     dvec3 point(const Scene& scene, uint32_t v) const {
         return v < scene.positions.size() ? scene.positions[v] : points[v - scene.positions.size()];
     }
+    // How many edges are drawn.
+    size_t drawn_count() const {
+        size_t n = 0;
+        for (const Edge& e : edges) n += e.drawn;
+        return n;
+    }
 };
 
 // Classifies every edge of the scene as conv. 4 says.
@@ -45,6 +53,11 @@ EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bo
 // 1e-5 of `diagonal` (conv. 5) is no crossing. Returns the pieces appended.
 size_t append_intersection_edges(const Scene& scene, double diagonal, double min_angle_deg, bool within_surface,
                                  int threads, EdgeSet& edges);
+// The same in two steps: the pieces alone (they need only the scene, so
+// they can be found while the other edges are built), then appended.
+std::vector<IntersectionSeg> find_intersection_segments(const Scene& scene, double diagonal, double min_angle_deg,
+                                                        bool within_surface, int threads);
+size_t append_intersection_edges(const Scene& scene, const std::vector<IntersectionSeg>& segs, EdgeSet& edges);
 
 // Stage 3 as render() runs it: build_edges, then settle_in_face_edges
 // (opt.settle_in_face), then append_intersection_edges (opt.intersections).
@@ -173,6 +186,7 @@ struct Occluders {
     Camera cam;
     double near_touch = 0;          // 1e-5 of the scene diagonal (conv. 5)
     bool brute = false;             // test every triangle
+    bool depth_ranked = false;      // items ascend by s_lo (so does every cell list)
     ImageGrid grid;
     CellLists cells;                // indices into `items`
     std::vector<OccItem> items;     // triangles that project into the image
@@ -212,9 +226,11 @@ int occlusion_level(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* inc
                     int max_level);
 
 // Calls f(i) once for every occluder item(i) that may meet the segment A-B
-// (image pa-pb): from the world grid when there is one, else the image grid.
+// (image pa-pb): from the world grid when there is one, else the image grid;
+// it may leave out items whose s_lo is above `s_max`.
 template <class F>
-void for_occluders_along(const Occluders& occ, dvec3 A, dvec3 B, dvec2 pa, dvec2 pb, SeenStamps& seen, F&& f) {
+void for_occluders_along(const Occluders& occ, dvec3 A, dvec3 B, dvec2 pa, dvec2 pb, SeenStamps& seen, F&& f,
+                         float s_max = HUGE_VALF) {
     const uint32_t n_items = uint32_t(occ.items.size()), n_all = uint32_t(occ.item_count());
     if (occ.brute) {
         for (uint32_t i = n_items; i < n_all; ++i) f(i);
@@ -224,8 +240,15 @@ void for_occluders_along(const Occluders& occ, dvec3 A, dvec3 B, dvec2 pa, dvec2
     seen.next_query();
     if (occ.has_space) {
         occ.space.for_segment(A, B, [&](size_t c) {
-            for (const uint32_t* it = occ.space.cells.begin(c); it != occ.space.cells.end(c); ++it)
+            const uint32_t* end = occ.space.cells.end(c);
+            for (const uint32_t* it = occ.space.cells.begin(c); it != end; ++it) {
+                // Depth-ranked items come first in a list, nearest first, the global ones after them.
+                if (occ.depth_ranked && *it < n_items && occ.box(*it).s_lo > s_max) {
+                    it = std::lower_bound(it, end, n_items);
+                    if (it == end) break;
+                }
                 if (seen.first_visit(*it)) f(*it);
+            }
         });
         return;
     }

@@ -44,9 +44,17 @@ RayHit ray_triangle_within(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3, dvec3
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace lw {
 namespace {
+
+// An unsigned key that sorts as the float x does.
+uint32_t float_order(float x) {
+    uint32_t b;
+    std::memcpy(&b, &x, 4);
+    return (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+}
 
 // Cell size for n items spread over the image: a few items per cell.
 double cell_size_for(const Camera& cam, size_t n) {
@@ -137,6 +145,18 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     });
     // The compact boxes pay for their memory when many drawn edges will ask (as for the world grid below).
     const bool many_queries = drawn * 16 > occ.item_count();
+    // So do items ranked nearest first (by s_lo, then triangle): every cell
+    // list then comes out in that order, and a ray stops at the first item
+    // that starts beyond its point.
+    if (many_queries) {
+        std::vector<uint64_t> keys(occ.items.size());
+        for (size_t i = 0; i < keys.size(); ++i) keys[i] = (uint64_t(float_order(occ.items[i].s_lo)) << 32) | i;  // (items are by triangle)
+        std::sort(keys.begin(), keys.end());
+        std::vector<OccItem> ranked(occ.items.size());
+        for (size_t r = 0; r < keys.size(); ++r) ranked[r] = occ.items[uint32_t(keys[r])];
+        occ.items = std::move(ranked);
+        occ.depth_ranked = true;
+    }
     if (many_queries) occ.boxes.resize(occ.item_count());
     for (uint32_t i = 0; i < occ.boxes.size(); ++i) {
         const OccItem& it = occ.item(i);
@@ -235,8 +255,10 @@ bool each_hider(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* inciden
     }
     // An item is listed once per cell, and items and global are disjoint.
     const size_t c = occ.grid.cell_of(px);
-    for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it)
+    for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it) {
+        if (occ.depth_ranked && occ.box(*it).s_lo >= sP) break;  // nearest first: the rest are beyond P too
         if (test(*it)) return true;
+    }
     return false;
 }
 
