@@ -86,6 +86,13 @@ struct GapInFront {
         const double lambda = Delta / glm::dot(d, it.n);
         return (1.0 - lambda) * glm::length(d);
     }
+    // The same gap is h k: h = (P - Q1).n, P's height over the plane (times
+    // |n|), and k = |d|/(d.n), which hardly changes near the plane.
+    double k(dvec3 P) const {
+        const Frame& f = cam.frame;
+        const dvec3 d = cam.orthographic ? view_distance(f, P) * f.t_hat : P - f.C;
+        return glm::length(d) / glm::dot(d, it.n);
+    }
 };
 
 // Where gap(t) reaches tol between t_c (gap 0) and t_end (gap >= tol),
@@ -137,7 +144,17 @@ void touch_band_splits(const Camera& cam, const ClippedEdge& e, const OccItem& i
     const GapInFront gap_in_front{cam, it};
     for (double t_end : {t_lo, t_hi}) {
         if (!(gap_in_front(e.A + (e.B - e.A) * t_end) >= tol)) continue;  // no band edge on this side
-        const double t = bisect_band_end(t_c, t_end, tol, [&](double u) { return gap_in_front(e.A + (e.B - e.A) * u); });
+        // h is linear, h0 + t (h1 - h0): solve h k = tol for t with k taken at
+        // the last t; a few steps settle it (one when orthographic: k is constant).
+        double t = t_end;
+        bool settled = false;
+        for (int i = 0; i < 8 && !settled; ++i) {
+            const double next = (tol / gap_in_front.k(e.A + (e.B - e.A) * t) - h0) / (h1 - h0);
+            if (!(std::min(t_c, t_end) <= next && next <= std::max(t_c, t_end))) break;  // (not finite, or off the slab)
+            settled = next == t;
+            t = next;
+        }
+        if (!settled) t = bisect_band_end(t_c, t_end, tol, [&](double u) { return gap_in_front(e.A + (e.B - e.A) * u); });
         const double tau = tau_of(cam, e, t);
         if (tau > e.tau0 && tau < e.tau1) {
             taus.push_back(tau);
