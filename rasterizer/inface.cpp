@@ -74,8 +74,10 @@ EdgeKind shared_kind(dvec3 A, dvec3 B, dvec3 C, dvec3 D, const Camera& cam, doub
 
 size_t settle_in_face_edges(const Scene& scene, const Camera& cam, double diagonal, double crease_deg, bool all_edges,
                             EdgeSet& edges, int threads) {
-    // The probes: one per boundary edge.
+    // The probes: two per boundary edge.
     std::vector<Probe> probes;
+    std::vector<Bounds> inst_bounds(scene.instances.size());  // each instance's, made when first asked
+    std::vector<char> have_bounds(scene.instances.size(), 0);
     for (uint32_t e = 0; e < edges.edges.size(); ++e) {
         const Edge& E = edges.edges[e];
         if (E.kind != EdgeKind::boundary || E.incident_count != 1) continue;
@@ -92,7 +94,8 @@ size_t settle_in_face_edges(const Scene& scene, const Camera& cam, double diagon
         if (!(len > 0 && ol > 0)) continue;
         const dvec3 Q = 0.5 * (A + B) + out * (0.01 * len / ol);
         probes.push_back({e, t, A, B, C, Q, 1e-3 * len + 1e-5 * diagonal, out / ol});
-        const Bounds ib = instance_bounds(scene, scene.instances[T.instance]);
+        if (!have_bounds[T.instance]) inst_bounds[T.instance] = instance_bounds(scene, scene.instances[T.instance]), have_bounds[T.instance] = 1;
+        const Bounds& ib = inst_bounds[T.instance];
         probes.push_back({e, t, A, B, C, 0.5 * (A + B), 1e-4 * ib.diagonal(), out / ol});  // conv. 4's tolerance
     }
     if (probes.empty()) return 0;
@@ -105,41 +108,56 @@ size_t settle_in_face_edges(const Scene& scene, const Camera& cam, double diagon
         const glm::i64vec3 c = cell(probes[i].Q);
         grid[cell_key(c.x, c.y, c.z)].push_back(i);
     }
-    // For each probe, the nearest continuing triangle (smallest distance, then index).
+    // For each probe, the nearest continuing triangle (smallest distance, then
+    // index): per chunk of triangles, then the chunks' bests in chunk order
+    // (the same for any thread count).
+    constexpr size_t kChunk = 16384;
+    const size_t chunks = (scene.triangles.size() + kChunk - 1) / kChunk;
+    std::vector<std::vector<double>> chunk_d(chunks);
+    std::vector<std::vector<uint32_t>> chunk_t(chunks);
+    parallel_chunks(scene.triangles.size(), threads, kChunk, [&](int, size_t chunk, size_t t_lo, size_t t_hi) {
+        std::vector<double>& best_d = chunk_d[chunk];
+        std::vector<uint32_t>& best_t = chunk_t[chunk];
+        best_d.assign(probes.size(), 1e300);
+        best_t.assign(probes.size(), ~0u);
+        for (uint32_t t = uint32_t(t_lo); t < t_hi; ++t) {
+            const Triangle& T = scene.triangles[t];
+            dvec3 lo = scene.positions[T.v[0]], hi = lo;
+            for (uint32_t v : T.v) lo = glm::min(lo, scene.positions[v]), hi = glm::max(hi, scene.positions[v]);
+            const glm::i64vec3 c0 = cell(lo - dvec3(h * 0.01)), c1 = cell(hi + dvec3(h * 0.01));
+            auto visit = [&](const std::vector<uint32_t>& list) {
+                for (uint32_t i : list) {
+                    const Probe& p = probes[i];
+                    // Other parts only: within an instance, conv. 4's pairing (tjunction.cpp) has decided.
+                    if (T.instance == scene.triangles[p.tri].instance || glm::any(glm::lessThan(p.Q, lo - p.tol)) || glm::any(glm::greaterThan(p.Q, hi + p.tol))) continue;
+                    // It must go on beyond AB: some vertex of it on the far side from C.
+                    const dvec3 M = 0.5 * (p.A + p.B);
+                    const double beyond = std::max({glm::dot(scene.positions[T.v[0]] - M, p.out), glm::dot(scene.positions[T.v[1]] - M, p.out),
+                                                    glm::dot(scene.positions[T.v[2]] - M, p.out)});
+                    if (!(beyond > p.tol)) continue;
+                    const double d = across_distance(scene, T, p.Q, p.tol);
+                    if (d >= 0 && d < best_d[i]) best_d[i] = d, best_t[i] = t;
+                }
+            };
+            const glm::i64vec3 span = c1 - c0 + glm::i64vec3(1);
+            if (span.x * span.y * span.z <= int64_t(grid.size())) {
+                for (int64_t i = c0.x; i <= c1.x; ++i)
+                    for (int64_t j = c0.y; j <= c1.y; ++j)
+                        for (int64_t k = c0.z; k <= c1.z; ++k) {
+                            auto it = grid.find(cell_key(i, j, k));
+                            if (it != grid.end()) visit(it->second);
+                        }
+            } else {
+                for (const auto& [key, list] : grid) visit(list);  // a huge triangle: every probe cell (order does not matter: min)
+            }
+        }
+    });
     std::vector<double> best_d(probes.size(), 1e300);
     std::vector<uint32_t> best_t(probes.size(), ~0u);
-    for (uint32_t t = 0; t < scene.triangles.size(); ++t) {
-        const Triangle& T = scene.triangles[t];
-        dvec3 lo = scene.positions[T.v[0]], hi = lo;
-        for (uint32_t v : T.v) lo = glm::min(lo, scene.positions[v]), hi = glm::max(hi, scene.positions[v]);
-        const glm::i64vec3 c0 = cell(lo - dvec3(h * 0.01)), c1 = cell(hi + dvec3(h * 0.01));
-        auto visit = [&](const std::vector<uint32_t>& list) {
-            for (uint32_t i : list) {
-                const Probe& p = probes[i];
-                // Other parts only: within an instance, conv. 4's pairing (tjunction.cpp) has decided.
-                if (T.instance == scene.triangles[p.tri].instance || glm::any(glm::lessThan(p.Q, lo - p.tol)) || glm::any(glm::greaterThan(p.Q, hi + p.tol))) continue;
-                // It must go on beyond AB: some vertex of it on the far side from C.
-                const dvec3 M = 0.5 * (p.A + p.B);
-                const double beyond = std::max({glm::dot(scene.positions[T.v[0]] - M, p.out), glm::dot(scene.positions[T.v[1]] - M, p.out),
-                                                glm::dot(scene.positions[T.v[2]] - M, p.out)});
-                if (!(beyond > p.tol)) continue;
-                const double d = across_distance(scene, T, p.Q, p.tol);
-                if (d >= 0 && d < best_d[i]) best_d[i] = d, best_t[i] = t;
-            }
-        };
-        const glm::i64vec3 span = c1 - c0 + glm::i64vec3(1);
-        if (span.x * span.y * span.z <= int64_t(grid.size())) {
-            for (int64_t i = c0.x; i <= c1.x; ++i)
-                for (int64_t j = c0.y; j <= c1.y; ++j)
-                    for (int64_t k = c0.z; k <= c1.z; ++k) {
-                        auto it = grid.find(cell_key(i, j, k));
-                        if (it != grid.end()) visit(it->second);
-                    }
-        } else {
-            for (const auto& [key, list] : grid) visit(list);  // a huge triangle: every probe cell (order does not matter: min)
-        }
-    }
-    (void)threads;
+    for (size_t c = 0; c < chunks; ++c)
+        for (size_t i = 0; i < probes.size(); ++i)
+            if (chunk_d[c][i] < best_d[i]) best_d[i] = chunk_d[c][i], best_t[i] = chunk_t[c][i];
+
     // Each continued edge takes the shared kind.
     size_t settled = 0;
     for (uint32_t i = 0; i < probes.size(); ++i) {
