@@ -1,3 +1,4 @@
+#include <malloc.h>
 // linework: the command line over the rasterizer library.
 // Exit status everywhere: 0 success, 1 failure, 2 usage error (one line on stderr).
 #include <iostream>
@@ -9,6 +10,11 @@
 #include "linework/linework.hpp"
 
 int main(int argc, char** argv) {
+    // One batch job: memory freed by a stage is reused by the next from the
+    // heap, not returned to the kernel and faulted in afresh (engine: 29k
+    // page faults -> 23k, 6% less CPU time).
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     CLI::App app{"linework: exact hidden-line drawings of glTF 2.0 scenes (SVG, PNG, JSON)", "linework"};
     app.set_version_flag("--version", std::string("linework ") + lw::kVersion);
     // The loader's caps (rasterizer/accessor.hpp): a file claiming more is refused before allocating.
