@@ -110,6 +110,26 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     }
     occ.items.resize(n_items[chunks]);
     occ.global.resize(n_global[chunks]);
+    auto s_lo_of = [&](const Triangle& T) { return float_below(std::min(std::min(s[T.v[0]], s[T.v[1]]), s[T.v[2]])); };
+    // The compact boxes pay for their memory when many drawn edges will ask
+    // (as for the world grid below). So do items ranked nearest first (by
+    // s_lo, then triangle): every cell list then comes out in that order,
+    // and a ray stops at the first item that starts beyond its point.
+    // rank[i] is the place of the i-th item in triangle order.
+    const bool many_queries = drawn * 16 > occ.item_count();
+    std::vector<uint32_t> rank;
+    if (many_queries) {
+        std::vector<uint64_t> keys(occ.items.size());
+        parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
+            size_t ni = n_items[c];
+            for (size_t t = lo; t < hi; ++t)
+                if (roles[t] == kItem) keys[ni] = (uint64_t(float_order(s_lo_of(scene.triangles[t]))) << 32) | ni, ++ni;
+        });
+        std::sort(keys.begin(), keys.end());
+        rank.resize(keys.size());
+        for (uint32_t r = 0; r < keys.size(); ++r) rank[uint32_t(keys[r])] = r;
+        occ.depth_ranked = true;
+    }
     parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
         size_t ni = n_items[c], ng = n_global[c];
         for (size_t t = lo; t < hi; ++t) {
@@ -118,7 +138,7 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
             const Triangle& T = scene.triangles[t];
             const dvec3 Q1 = scene.positions[T.v[0]];
             OccItem item{Q1, triangle_normal(Q1, scene.positions[T.v[1]], scene.positions[T.v[2]]),
-                         float_below(std::min(std::min(s[T.v[0]], s[T.v[1]]), s[T.v[2]])),
+                         s_lo_of(T),
                          float_above(std::max(std::max(s[T.v[0]], s[T.v[1]]), s[T.v[2]])), uint32_t(t)};
             if (r == kGlobal) {
                 occ.global[ng++] = item;
@@ -140,23 +160,10 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
                 }
                 item.has_image = true;
             }
-            occ.items[ni++] = item;
+            occ.items[rank.empty() ? ni : rank[ni]] = item;
+            ++ni;
         }
     });
-    // The compact boxes pay for their memory when many drawn edges will ask (as for the world grid below).
-    const bool many_queries = drawn * 16 > occ.item_count();
-    // So do items ranked nearest first (by s_lo, then triangle): every cell
-    // list then comes out in that order, and a ray stops at the first item
-    // that starts beyond its point.
-    if (many_queries) {
-        std::vector<uint64_t> keys(occ.items.size());
-        for (size_t i = 0; i < keys.size(); ++i) keys[i] = (uint64_t(float_order(occ.items[i].s_lo)) << 32) | i;  // (items are by triangle)
-        std::sort(keys.begin(), keys.end());
-        std::vector<OccItem> ranked(occ.items.size());
-        for (size_t r = 0; r < keys.size(); ++r) ranked[r] = occ.items[uint32_t(keys[r])];
-        occ.items = std::move(ranked);
-        occ.depth_ranked = true;
-    }
     if (many_queries) occ.boxes.resize(occ.item_count());
     for (uint32_t i = 0; i < occ.boxes.size(); ++i) {
         const OccItem& it = occ.item(i);
