@@ -136,6 +136,7 @@ struct BoundaryEdge {
 std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<BoundaryEdge>& edges, int threads = 1);
 }  // namespace lw
 
+#include "fill_later.hpp"
 #include "grid.hpp"
 
 namespace lw {
@@ -189,7 +190,7 @@ struct Occluders {
     bool depth_ranked = false;      // items ascend by s_lo (so does every cell list)
     ImageGrid grid;
     CellLists cells;                // indices into `items`
-    std::vector<OccItem> items;     // triangles that project into the image
+    FilledLater<OccItem> items;     // triangles that project into the image
     std::vector<OccItem> global;    // triangles reaching s <= 0: always tested
     bool has_space = false;         // built only when many edges will ask it (see build_occluders)
     Grid3 space;                    // world-space grid of items then global (index items.size() + g)
