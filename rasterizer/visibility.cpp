@@ -175,6 +175,9 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     auto image_cells = [&](size_t i, auto emit) {
         const OccItem& it = occ.items[i];
         if (!it.has_image) return occ.grid.for_box(dvec2(it.x_lo, it.y_lo), dvec2(it.x_hi, it.y_hi), emit);
+        // A box in one cell: the triangle is in it too.
+        if (occ.grid.col(it.x_lo) == occ.grid.col(it.x_hi) && occ.grid.row(it.y_lo) == occ.grid.row(it.y_hi))
+            return emit(size_t(occ.grid.row(it.y_lo)) * size_t(occ.grid.nx) + size_t(occ.grid.col(it.x_lo)));
         // Only the cells the image triangle itself touches, not all of its box.
         const Triangle& T = scene.triangles[it.tri];
         const dvec2 a = px[T.v[0]], b = px[T.v[1]], c = px[T.v[2]];
