@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "parallel.hpp"
 #include "stages.hpp"
 
 namespace lw {
@@ -95,14 +96,24 @@ static void eye_plane_cuts(const Scene& scene, const Camera& cam, std::vector<Cl
 // Stage 4: drawn edges clipped at s = near and to the image; outline edges
 // clipped just in front of the eye (occluders are not near-clipped).
 void clip_all(const Scene& scene, const Camera& cam, const EdgeSet& edges, double diagonal,
-              std::vector<ClippedEdge>& drawn, std::vector<ClippedEdge>& outlines) {
+              std::vector<ClippedEdge>& drawn, std::vector<ClippedEdge>& outlines, int threads) {
     const double s_eye = 1e-9 * diagonal;
-    for (uint32_t i = 0; i < edges.edges.size(); ++i) {
-        const Edge& e = edges.edges[i];
-        ClippedEdge c;
-        if (e.drawn && clip_edge(scene, edges, cam, i, cam.near, 0.0, c) && c.pa != c.pb && c.tau1 > c.tau0)
-            drawn.push_back(c);
-        if (e.outline && clip_edge(scene, edges, cam, i, s_eye, 1.0, c)) outlines.push_back(c);
+    // Per chunk of edges, then the chunks' lists in order (the same for any thread count).
+    constexpr size_t kChunk = 1 << 14;
+    const size_t n = edges.edges.size(), chunks = (n + kChunk - 1) / kChunk;
+    std::vector<std::vector<ClippedEdge>> chunk_drawn(chunks), chunk_outlines(chunks);
+    parallel_chunks(n, threads, kChunk, [&](int, size_t k, size_t lo, size_t hi) {
+        for (uint32_t i = uint32_t(lo); i < hi; ++i) {
+            const Edge& e = edges.edges[i];
+            ClippedEdge c;
+            if (e.drawn && clip_edge(scene, edges, cam, i, cam.near, 0.0, c) && c.pa != c.pb && c.tau1 > c.tau0)
+                chunk_drawn[k].push_back(c);
+            if (e.outline && clip_edge(scene, edges, cam, i, s_eye, 1.0, c)) chunk_outlines[k].push_back(c);
+        }
+    });
+    for (size_t k = 0; k < chunks; ++k) {
+        drawn.insert(drawn.end(), chunk_drawn[k].begin(), chunk_drawn[k].end());
+        outlines.insert(outlines.end(), chunk_outlines[k].begin(), chunk_outlines[k].end());
     }
     if (cam.orthographic) eye_plane_cuts(scene, cam, outlines);
 }

@@ -186,7 +186,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
         if (hide) timed(d.stats.seconds_index, [&] { occ = build_occluders(scene, cam, diagonal, opt.brute, workers, e.drawn_count()); });  // what hides them
     });                                                                                         // edges, kinds, intersection lines
     std::vector<ClippedEdge> drawn, outline_segs;
-    timed(d.stats.seconds_clip, [&] { clip_all(scene, cam, edges, diagonal, drawn, outline_segs); });  // clip
+    timed(d.stats.seconds_clip, [&] { clip_all(scene, cam, edges, diagonal, drawn, outline_segs, opt.threads); });  // clip
     if (!hide) {  // --stage 2: no hidden-line removal
         unsplit(edges, drawn, d);
         finish_stats(edges, drawn.size(), 0, scene, d);

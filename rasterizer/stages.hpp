@@ -90,7 +90,7 @@ inline constexpr uint32_t kNoEdge = 0xffffffffu;
 // image; outline edges clipped just in front of the eye (occluders are not
 // near-clipped), plus, orthographic, the occluders' cuts by s = 0.
 void clip_all(const Scene& scene, const Camera& cam, const EdgeSet& edges, double diagonal,
-              std::vector<ClippedEdge>& drawn, std::vector<ClippedEdge>& outlines);
+              std::vector<ClippedEdge>& drawn, std::vector<ClippedEdge>& outlines, int threads = 1);
 
 // The 3-D point at 2-D parameter tau of pa->pb (perspective is projective:
 // tau is not the 3-D parameter).
