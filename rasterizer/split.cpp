@@ -245,11 +245,11 @@ void split_edge(const Scene& scene, const Camera& cam, const EdgeSet& edges, con
         if (b.box_misses(box_lo, box_hi)) return;      // no common image box: cannot meet
         const OccItem& it = occ.item(i);
         if (std::find(inc, inc + edge.incident_count, it.tri) != inc + edge.incident_count) return;
+        double lam = 0.0;
+        if (!plane_lambda(e.A, e.B - e.A, it.Q1, it.n, lam) || !(lam > 0.0 && lam < 1.0)) return;  // the edge does not cross T's plane
         const Triangle& T = scene.triangles[it.tri];
         const RayHit h = ray_triangle_within(e.A, e.B - e.A, it.Q1, scene.positions[T.v[1]],
                                              scene.positions[T.v[2]], it.n, 0.0, 1.0);
-        const double lam = h.lambda;
-        if (!(lam > 0.0 && lam < 1.0)) return;  // the edge does not cross T's plane
         if (h.hit) {
             const double tau = tau_of(cam, e, lam);
             if (tau > e.tau0 && tau < e.tau1) {

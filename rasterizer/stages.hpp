@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "intersect.hpp"
 #include "linework/linework.hpp"
 
@@ -124,6 +126,16 @@ RayHit ray_triangle(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3);
 dvec3 triangle_normal(dvec3 Q1, dvec3 Q2, dvec3 Q3);
 // Problem 4 with n given, stopping early (hit = false) unless lo < lambda < hi.
 RayHit ray_triangle_within(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3, dvec3 n, double lo, double hi);
+// Its first step alone: where R + lambda d meets the plane through Q1 with
+// normal n; false when the ray is parallel to it. (Inline: the cheap test
+// before the whole one; the same arithmetic, so the same lambda.)
+inline bool plane_lambda(dvec3 R, dvec3 d, dvec3 Q1, dvec3 n, double& lambda) {
+    const double Delta = glm::dot(Q1 - R, n);  // Delta = (Q1 - R).n
+    const double delta = glm::dot(d, n);       // delta = d.n
+    if (delta == 0.0) return false;            // ray parallel to the plane
+    lambda = Delta / delta;
+    return true;
+}
 
 }  // namespace lw
 

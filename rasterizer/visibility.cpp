@@ -21,10 +21,7 @@ RayHit ray_triangle(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3) {
 
 RayHit ray_triangle_within(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3, dvec3 n, double lo, double hi) {
     RayHit out;
-    const double Delta = glm::dot(Q1 - R, n);        // Delta = (Q1 - R).n
-    const double delta = glm::dot(d, n);             // delta = d.n
-    if (delta == 0.0) return out;                    // ray parallel to the plane
-    out.lambda = Delta / delta;
+    if (!plane_lambda(R, d, Q1, n, out.lambda)) return out;  // lambda = Delta/delta (none: parallel)
     if (!(out.lambda > lo && out.lambda < hi)) return out;  // plane met outside the range asked about
     const dvec3 Q = R + out.lambda * d;              // Q = R + (Delta/delta) d
     const dvec3 v2 = glm::normalize(Q2 - Q1), v3 = glm::normalize(Q3 - Q1);
