@@ -287,7 +287,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
         std::vector<IntersectionSeg>& out = found[chunk];
         std::vector<Item> items;
         std::vector<float> xlo, xhi, ylo, yhi, zlo, zhi;  // the cell's boxes, in rank order
-        std::vector<uint32_t> sy, sz;                     // 1: the box starts in this cell on y / z
+        std::vector<uint32_t> sy, sz, surf;               // 1: the box starts in this cell on y / z; its surface
         std::vector<uint32_t> hit, near;                  // boxes overlapping box p
         for (size_t c = c_lo; c < c_hi; ++c) {
             const uint32_t k = grid.start[c + 1] - grid.start[c];
@@ -295,7 +295,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
             const int here[3] = {int(c % grid.n[0]), int(c / grid.n[0] % grid.n[1]), int(c / grid.n[0] / grid.n[1])};
             items.resize(k);
             for (auto* v : {&xlo, &xhi, &ylo, &yhi, &zlo, &zhi}) v->resize(k);
-            for (auto* v : {&sy, &sz, &hit, &near}) v->resize(k);
+            for (auto* v : {&sy, &sz, &surf, &hit, &near}) v->resize(k);
             uint32_t first_x = 0;  // boxes [0, first_x) start left of this cell (ranked by low x)
             for (uint32_t q = 0; q < k; ++q) {
                 const uint32_t r = grid.items[grid.start[c] + q];
@@ -305,19 +305,22 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
                 first_x += grid.spans[r].lo[0] != here[0];
                 sy[q] = grid.spans[r].lo[1] == here[1];
                 sz[q] = grid.spans[r].lo[2] == here[2];
+                surf[q] = items[q].surface;
             }
             // Sweep along x: the boxes after p that start in this cell and
             // before p ends on x, tested on y and z (and for starting here)
             // in one pass without branches, then gathered.
             for (uint32_t p = 0; p < k; ++p) {
                 const uint32_t from = std::max(p + 1, first_x);
-                uint32_t end = from;
-                while (end < k && xlo[end] <= xhi[p]) ++end;
+                if (from >= k) break;
+                // (Low x ascends: the boxes up to the first that starts past p's end.)
+                const uint32_t end = uint32_t(std::upper_bound(xlo.begin() + from, xlo.begin() + k, xhi[p]) - xlo.begin());
                 const float y0 = ylo[p], y1 = yhi[p], z0 = zlo[p], z1 = zhi[p];
-                const uint32_t py = sy[p], pz = sz[p];
+                const uint32_t py = sy[p], pz = sz[p], ps = surf[p];
                 for (uint32_t q = from; q < end; ++q)
                     hit[q] = uint32_t(ylo[q] <= y1) & uint32_t(yhi[q] >= y0) & uint32_t(zlo[q] <= z1) &
-                             uint32_t(zhi[q] >= z0) & (py | sy[q]) & (pz | sz[q]);
+                             uint32_t(zhi[q] >= z0) & (py | sy[q]) & (pz | sz[q]) &
+                             uint32_t(within_surface || surf[q] != ps);  // (separate surfaces only, by default)
                 uint32_t m = 0;
                 for (uint32_t q = from; q < end; ++q) {
                     near[m] = q;
@@ -326,7 +329,6 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
                 const Item& a = items[p];
                 for (uint32_t e = 0; e < m; ++e) {
                     const Item& b = items[near[e]];
-                    if (!within_surface && a.surface == b.surface) continue;  // one surface
                     if (shares_vertex(a.v, b.v)) continue;
                     const uint32_t i = std::min(a.tri, b.tri), j = std::max(a.tri, b.tri);
                     IntersectionSeg s;
