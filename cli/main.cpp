@@ -1,6 +1,7 @@
-#include <malloc.h>
 // linework: the command line over the rasterizer library.
 // Exit status everywhere: 0 success, 1 failure, 2 usage error (one line on stderr).
+#include <malloc.h>
+
 #include <iostream>
 #include <memory>
 #include <string>

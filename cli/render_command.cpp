@@ -201,7 +201,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
     for (const std::string& o : a.outputs) {
         if (extension(o) == "svg") files.emplace_back(o, lw::svg_document(drawing, style, overlays));
         else {
-            const std::vector<uint8_t> png = lw::png_image(drawing, style, overlays);
+            const std::vector<uint8_t> png = lw::png_image(drawing, style, overlays, a.threads);
             files.emplace_back(o, std::string(png.begin(), png.end()));
         }
     }

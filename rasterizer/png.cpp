@@ -13,6 +13,7 @@
 // of bits.
 #include <linework/linework.hpp>
 
+#include "parallel.hpp"
 #include "sublayers.hpp"
 
 #include <algorithm>
@@ -327,26 +328,55 @@ void put_chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data,
 }
 
 // RGBA8 to PNG: every row filtered with "Up" (the first with "None"), then
-// deflated by zlib at level 3. The same bytes for the same pixels.
-std::vector<uint8_t> encode_rgba(const std::vector<uint8_t>& rgba, int w, int h) {
-    const size_t stride = size_t(w) * 4;
-    std::vector<uint8_t> raw((stride + 1) * size_t(h));
-    for (size_t y = 0; y < size_t(h); ++y) {
-        uint8_t* row = raw.data() + y * (stride + 1);
-        const uint8_t* src = rgba.data() + y * stride;
-        const uint8_t* up = y == 0 ? src : src - stride;  // (src[x - stride] wrapped a size_t: UB the sanitizer flags)
-        row[0] = y == 0 ? 0 : 2;
-        for (size_t x = 0; x < stride; ++x) row[1 + x] = uint8_t(src[x] - (y == 0 ? 0 : up[x]));
+// deflated at zlib's level 3 in pieces of 64 rows side by side: each piece
+// a raw deflate stream of its own (closed by a sync flush, the last one
+// final), the pieces in order one zlib stream with the whole's Adler-32.
+// The pieces depend on the height alone: the same bytes for the same pixels
+// on any number of workers.
+std::vector<uint8_t> encode_rgba(const std::vector<uint8_t>& rgba, int w, int h, int threads) {
+    const size_t stride = size_t(w) * 4, row_bytes = stride + 1;
+    constexpr size_t kRows = 64;
+    const size_t pieces = (size_t(h) + kRows - 1) / kRows;
+    std::vector<std::vector<uint8_t>> z(pieces);
+    std::vector<uLong> adler(pieces), length(pieces);
+    parallel_chunks(size_t(h), threads, kRows, [&](int, size_t k, size_t y0, size_t y1) {
+        std::vector<uint8_t> raw((y1 - y0) * row_bytes);
+        for (size_t y = y0; y < y1; ++y) {
+            uint8_t* row = raw.data() + (y - y0) * row_bytes;
+            const uint8_t* src = rgba.data() + y * stride;
+            const uint8_t* up = y == 0 ? src : src - stride;  // (src[x - stride] wrapped a size_t: UB the sanitizer flags)
+            row[0] = y == 0 ? 0 : 2;
+            for (size_t x = 0; x < stride; ++x) row[1 + x] = uint8_t(src[x] - (y == 0 ? 0 : up[x]));
+        }
+        length[k] = uLong(raw.size());
+        adler[k] = adler32(adler32(0L, Z_NULL, 0), raw.data(), uInt(raw.size()));
+        z_stream st{};
+        if (deflateInit2(&st, 3, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw Error("png: compression failed");
+        z[k].resize(deflateBound(&st, uLong(raw.size())) + 16);  // (and the sync flush's empty block)
+        st.next_in = raw.data();
+        st.avail_in = uInt(raw.size());
+        st.next_out = z[k].data();
+        st.avail_out = uInt(z[k].size());
+        const bool last = k + 1 == pieces;
+        const int rc = deflate(&st, last ? Z_FINISH : Z_SYNC_FLUSH);
+        const bool done = last ? rc == Z_STREAM_END : rc == Z_OK && st.avail_in == 0 && st.avail_out > 0;
+        z[k].resize(st.total_out);
+        deflateEnd(&st);
+        if (!done) throw Error("png: compression failed");
+    });
+    std::vector<uint8_t> idat = {0x78, 0x5e};  // zlib header: deflate, 32 KiB window, level 2-5, no dictionary
+    uLong sum = adler[0];
+    for (size_t k = 0; k < pieces; ++k) {
+        idat.insert(idat.end(), z[k].begin(), z[k].end());
+        if (k > 0) sum = adler32_combine(sum, adler[k], z_off_t(length[k]));
     }
-    uLongf zlen = compressBound(uLong(raw.size()));
-    std::vector<uint8_t> z(zlen);
-    if (compress2(z.data(), &zlen, raw.data(), uLong(raw.size()), 3) != Z_OK) throw Error("png: compression failed");
+    for (int b = 3; b >= 0; --b) idat.push_back(uint8_t(sum >> (8 * b)));
     std::vector<uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     const uint8_t ihdr[13] = {uint8_t(w >> 24), uint8_t(w >> 16), uint8_t(w >> 8), uint8_t(w),
                               uint8_t(h >> 24), uint8_t(h >> 16), uint8_t(h >> 8), uint8_t(h),
                               8, 6, 0, 0, 0};  // 8 bits, RGBA, deflate, adaptive filters, no interlace
     put_chunk(out, "IHDR", ihdr, sizeof ihdr);
-    put_chunk(out, "IDAT", z.data(), zlen);
+    put_chunk(out, "IDAT", idat.data(), idat.size());
     put_chunk(out, "IEND", nullptr, 0);
     return out;
 }
@@ -369,7 +399,7 @@ void draw_overlays(std::vector<uint8_t>& rgba, MaskLayer& m, const std::vector<O
 
 std::vector<uint8_t> png_image(const Drawing& d, const Style& s) { return png_image(d, s, {}); }
 
-std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays) {
+std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays, int threads) {
     const int w = d.camera.width, h = d.camera.height;
     // Sizes zlib (one call) and the sample grid can handle.
     if (w <= 0 || h <= 0 || (static_cast<long long>(w) * 4 + 1) * h > INT_MAX / 2)
@@ -389,16 +419,16 @@ std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vect
     draw_layer(rgba, m, d, false, s);
     draw_layer(rgba, m, d, true, s);
     draw_overlays(rgba, m, overlays);
-    return encode_rgba(rgba, w, h);
+    return encode_rgba(rgba, w, h, threads);
 }
 
-std::vector<uint8_t> encode_png(const Image& img) {
+std::vector<uint8_t> encode_png(const Image& img, int threads) {
     if (img.width <= 0 || img.height <= 0 ||
         (static_cast<long long>(img.width) * 4 + 1) * img.height > INT_MAX / 2 ||
         img.rgba.size() != static_cast<size_t>(img.width) * img.height * 4)
         throw Error("png: invalid image " + std::to_string(img.width) + "x" + std::to_string(img.height) +
                     " with " + std::to_string(img.rgba.size()) + " bytes");
-    return encode_rgba(img.rgba, img.width, img.height);
+    return encode_rgba(img.rgba, img.width, img.height, threads);
 }
 
 }  // namespace lw

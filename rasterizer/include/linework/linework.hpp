@@ -461,8 +461,11 @@ std::vector<OverlayLayer> annotate(const Scene& scene, const Camera& cam, const 
 // One layer as SVG markup.
 std::string overlay_svg(const OverlayLayer& layer);
 // svg_document and png_image with the overlay layers drawn last, on top.
+// `threads` deflate the PNG's pieces side by side (0: all cores); the bytes
+// are the same for every count.
 std::string svg_document(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays);
-std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays);
+std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vector<OverlayLayer>& overlays,
+                               int threads = 1);
 
 // ===================================================== comparing drawings --
 //
@@ -476,8 +479,9 @@ std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vect
 Image decode_png(const std::vector<uint8_t>& bytes, const std::string& name = "PNG");
 // Reads and decodes a PNG file.
 Image read_png(const std::string& path);
-// Encodes an image as PNG bytes, the encoder png_image() uses.
-std::vector<uint8_t> encode_png(const Image& img);
+// Encodes an image as PNG bytes, the encoder png_image() uses (`threads`
+// as there).
+std::vector<uint8_t> encode_png(const Image& img, int threads = 1);
 
 // PNG against PNG, after pixelmatch (mapbox): the distance of two pixels is
 // their YIQ colour difference, d = sqrt(|dY2 0.5053 + dI2 0.299 + dQ2
