@@ -64,7 +64,7 @@ void print_stats(const lw::RenderStats& s, double load_s, double write_s) {
                  "load        %8.3f s  triangles %zu, welded vertices %zu\n"
                  "edges       %8.3f s  edges %zu (boundary %zu, nonmanifold %zu, silhouette %zu, crease %zu,"
                  " line %zu, intersection %zu, wire %zu), T-junction/crack pairs %zu, boundaries inside a surface %zu, drawn %zu\n"
-                 "intersect   %8.3f s  intersection segments %zu\n"
+                 "intersect   %8.3f s  intersection segments %zu (found beside edges and the occluder index: times overlap)\n"
                  "clip        %8.3f s  drawn edges in view %zu, outline edges %zu\n"
                  "index       %8.3f s  occluder and outline grids\n"
                  "split+rays  %8.3f s  crossings %zu (and %zu behind, not cut), pierces %zu, touch cuts %zu, pieces %zu, rays %zu\n"
