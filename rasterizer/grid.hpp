@@ -12,6 +12,27 @@
 
 namespace lw {
 
+// The two-pass fill's middle step: per-range counts (count[w][c], items of
+// range w in cell c) become write offsets, count[w][c] where range w starts
+// writing in cell c (the ranges in order, so the lists come out as one pass
+// over the items would make them), and start[c] where cell c starts
+// (start[cell_count] the total, which is returned).
+inline uint32_t offsets_from_counts(std::vector<std::vector<uint32_t>>& count, std::vector<uint32_t>& start,
+                                    size_t cell_count) {
+    start.assign(cell_count + 1, 0);
+    uint32_t total = 0;
+    for (size_t c = 0; c < cell_count; ++c) {
+        start[c] = total;
+        for (std::vector<uint32_t>& range : count) {
+            const uint32_t n = range[c];
+            range[c] = total;
+            total += n;
+        }
+    }
+    start[cell_count] = total;
+    return total;
+}
+
 struct CellLists {
     std::vector<uint32_t> start;  // cell c holds items[start[c] .. start[c+1])
     std::vector<uint32_t> items;
@@ -28,19 +49,7 @@ struct CellLists {
         parallel_chunks(item_count, int(workers), std::max<size_t>(range, 1), [&](int, size_t w, size_t lo, size_t hi) {
             for (size_t i = lo; i < hi; ++i) cells_of(i, [&](size_t c) { ++count[w][c]; });
         });
-        // count[w][c] becomes where range w starts writing in cell c.
-        start.assign(cell_count + 1, 0);
-        uint32_t total = 0;
-        for (size_t c = 0; c < cell_count; ++c) {
-            start[c] = total;
-            for (size_t w = 0; w < workers; ++w) {
-                const uint32_t n = count[w][c];
-                count[w][c] = total;
-                total += n;
-            }
-        }
-        start[cell_count] = total;
-        items.resize(total);
+        items.resize(offsets_from_counts(count, start, cell_count));
         parallel_chunks(item_count, int(workers), std::max<size_t>(range, 1), [&](int, size_t w, size_t lo, size_t hi) {
             for (size_t i = lo; i < hi; ++i) cells_of(i, [&](size_t c) { items[count[w][c]++] = static_cast<uint32_t>(i); });
         });
@@ -64,19 +73,7 @@ struct CellLists {
                 item_end[i] = uint32_t(seq[w].size());
             }
         });
-        // count[w][c] becomes where range w starts writing in cell c.
-        start.assign(cell_count + 1, 0);
-        uint32_t total = 0;
-        for (size_t c = 0; c < cell_count; ++c) {
-            start[c] = total;
-            for (size_t w = 0; w < workers; ++w) {
-                const uint32_t n = count[w][c];
-                count[w][c] = total;
-                total += n;
-            }
-        }
-        start[cell_count] = total;
-        items.resize(total);
+        items.resize(offsets_from_counts(count, start, cell_count));
         parallel_chunks(item_count, int(workers), range, [&](int, size_t w, size_t lo, size_t hi) {
             uint32_t k = 0;
             for (size_t i = lo; i < hi; ++i)

@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "grid.hpp"
 #include "parallel.hpp"
 
 namespace lw {
@@ -193,18 +194,7 @@ TriGrid make_grid(const std::vector<Box>& boxes, int threads) {
             g.for_span(g.spans[i], [&](size_t c) { ++count[w][c]; });
         }
     });
-    g.start.assign(g.cells() + 1, 0);
-    uint32_t total = 0;
-    for (size_t c = 0; c < g.cells(); ++c) {
-        g.start[c] = total;
-        for (size_t w = 0; w < workers; ++w) {  // count[w][c] becomes where worker w writes in cell c
-            const uint32_t n = count[w][c];
-            count[w][c] = total;
-            total += n;
-        }
-    }
-    g.start.back() = total;
-    g.items.resize(total);
+    g.items.resize(offsets_from_counts(count, g.start, g.cells()));  // count[w][c]: where worker w writes in cell c
     parallel_chunks(N, int(workers), range, [&](int, size_t w, size_t lo, size_t hi) {
         for (size_t i = lo; i < hi; ++i) g.for_span(g.spans[i], [&](size_t c) { g.items[count[w][c]++] = uint32_t(i); });
     });
