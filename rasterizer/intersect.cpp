@@ -279,6 +279,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
         std::vector<float> xlo, xhi, ylo, yhi, zlo, zhi;  // the cell's boxes, in rank order
         std::vector<uint32_t> sy, sz, surf;               // 1: the box starts in this cell on y / z; its surface
         std::vector<uint32_t> hit, near;                  // boxes overlapping box p
+        std::vector<uint32_t> side[2];                    // a two-surface cell's boxes, by surface
         for (size_t c = c_lo; c < c_hi; ++c) {
             const uint32_t k = grid.start[c + 1] - grid.start[c];
             if (k < 2) continue;
@@ -287,6 +288,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
             for (auto* v : {&xlo, &xhi, &ylo, &yhi, &zlo, &zhi}) v->resize(k);
             for (auto* v : {&sy, &sz, &surf, &hit, &near}) v->resize(k);
             uint32_t first_x = 0;  // boxes [0, first_x) start left of this cell (ranked by low x)
+            bool mixed = within_surface;  // pairs to test here: more than one surface, or any pair
             for (uint32_t q = 0; q < k; ++q) {
                 const uint32_t r = grid.items[grid.start[c] + q];
                 const Box& b = ranked[r];
@@ -296,25 +298,48 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
                 sy[q] = grid.spans[r].lo[1] == here[1];
                 sz[q] = grid.spans[r].lo[2] == here[2];
                 surf[q] = items[q].surface;
+                mixed |= surf[q] != surf[0];
+            }
+            if (!mixed) continue;  // one surface: nothing crosses
+            // With exactly two surfaces here (the usual mixed cell), each box
+            // is swept against the other surface's boxes only: side[0] and
+            // side[1] hold each surface's boxes in rank order.
+            bool two = !within_surface;
+            uint32_t second = ~0u;
+            side[0].clear(), side[1].clear();
+            for (uint32_t q = 0; q < k && two; ++q) {
+                if (surf[q] == surf[0]) side[0].push_back(q);
+                else if (second == ~0u || surf[q] == second) second = surf[q], side[1].push_back(q);
+                else two = false;
             }
             // Sweep along x: the boxes after p that start in this cell and
             // before p ends on x, tested on y and z (and for starting here)
-            // in one pass without branches, then gathered.
+            // without branches, then gathered.
             for (uint32_t p = 0; p < k; ++p) {
                 const uint32_t from = std::max(p + 1, first_x);
                 if (from >= k) break;
-                // (Low x ascends: the boxes up to the first that starts past p's end.)
-                const uint32_t end = uint32_t(std::upper_bound(xlo.begin() + from, xlo.begin() + k, xhi[p]) - xlo.begin());
                 const float y0 = ylo[p], y1 = yhi[p], z0 = zlo[p], z1 = zhi[p];
                 const uint32_t py = sy[p], pz = sz[p], ps = surf[p];
-                for (uint32_t q = from; q < end; ++q)
-                    hit[q] = uint32_t(ylo[q] <= y1) & uint32_t(yhi[q] >= y0) & uint32_t(zlo[q] <= z1) &
-                             uint32_t(zhi[q] >= z0) & (py | sy[q]) & (pz | sz[q]) &
-                             uint32_t(within_surface || surf[q] != ps);  // (separate surfaces only, by default)
                 uint32_t m = 0;
-                for (uint32_t q = from; q < end; ++q) {
-                    near[m] = q;
-                    m += hit[q];
+                if (two) {
+                    const std::vector<uint32_t>& other = side[ps == surf[0] ? 1 : 0];
+                    for (auto it = std::lower_bound(other.begin(), other.end(), from); it != other.end() && xlo[*it] <= xhi[p]; ++it) {
+                        const uint32_t q = *it;
+                        near[m] = q;
+                        m += uint32_t(ylo[q] <= y1) & uint32_t(yhi[q] >= y0) & uint32_t(zlo[q] <= z1) &
+                             uint32_t(zhi[q] >= z0) & (py | sy[q]) & (pz | sz[q]);
+                    }
+                } else {
+                    // (Low x ascends: the boxes up to the first that starts past p's end.)
+                    const uint32_t end = uint32_t(std::upper_bound(xlo.begin() + from, xlo.begin() + k, xhi[p]) - xlo.begin());
+                    for (uint32_t q = from; q < end; ++q)
+                        hit[q] = uint32_t(ylo[q] <= y1) & uint32_t(yhi[q] >= y0) & uint32_t(zlo[q] <= z1) &
+                                 uint32_t(zhi[q] >= z0) & (py | sy[q]) & (pz | sz[q]) &
+                                 uint32_t(within_surface || surf[q] != ps);  // (separate surfaces only, by default)
+                    for (uint32_t q = from; q < end; ++q) {
+                        near[m] = q;
+                        m += hit[q];
+                    }
                 }
                 const Item& a = items[p];
                 for (uint32_t e = 0; e < m; ++e) {
