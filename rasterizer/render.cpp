@@ -18,6 +18,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Runs a stage, recording its seconds for --stats.
+template <class Stage>
+void timed(double& seconds, Stage&& stage) {
+    const auto t0 = Clock::now();
+    stage();
+    seconds = since(t0);
+}
+
 
 // Stage 6 and 7 for one edge: a ray per piece, then neighbouring pieces of
 // equal visibility (or, counting levels, equal level) merged into one polyline.
@@ -134,14 +142,13 @@ void unsplit(const EdgeSet& edges, const std::vector<ClippedEdge>& drawn, Drawin
                            edges.edges[e.edge].kind, e.edge});
 }
 
-// Stage 3: the edges and their kinds on half of the workers, the
-// intersection lines (they need only the scene) on the other half, side by
-// side; then the lines appended after the other edges. `then(edges,
-// workers)` runs on the edges' side as soon as they are built.
+// Stage 3: the edges and their kinds, and beside them (side_by_side: both
+// with every worker) the intersection lines, which need only the scene; then
+// the lines appended after the other edges. `then(edges, workers)` runs on
+// the edges' side as soon as they are built.
 template <class Then>
 EdgeSet edges_beside_intersections(const Scene& scene, const Camera& cam, double diagonal, const RenderOptions& opt,
                                    RenderStats& st, Then&& then) {
-    auto timed = [](double& seconds, auto&& stage) { const auto t0 = Clock::now(); stage(); seconds = since(t0); };
     EdgeSet edges;
     std::vector<IntersectionSeg> segs;
     side_by_side(opt.threads, [&](int workers) {
@@ -174,7 +181,6 @@ EdgeSet render_edges(const Scene& scene, const Camera& cam, double diagonal, con
 Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) {
     Drawing d{cam, {}, {}};
     const double diagonal = scene_bounds(scene).diagonal();
-    auto timed = [](double& seconds, auto&& stage) { const auto t0 = Clock::now(); stage(); seconds = since(t0); };
     if (opt.stage <= 1) {  // --stage 1: frame and projection only
         timed(d.stats.seconds_clip, [&] { project_only(scene, cam); });
         finish_stats({}, 0, 0, scene, d);

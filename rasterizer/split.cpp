@@ -145,7 +145,8 @@ void touch_band_splits(const Camera& cam, const ClippedEdge& e, const OccItem& i
     for (double t_end : {t_lo, t_hi}) {
         if (!(gap_in_front(e.A + (e.B - e.A) * t_end) >= tol)) continue;  // no band edge on this side
         // h is linear, h0 + t (h1 - h0): solve h k = tol for t with k taken at
-        // the last t; a few steps settle it (one when orthographic: k is constant).
+        // the last t; a few steps settle it (orthographic, k is constant: the
+        // second step only confirms the first).
         double t = t_end;
         bool settled = false;
         for (int i = 0; i < 8 && !settled; ++i) {

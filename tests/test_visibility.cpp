@@ -1,7 +1,12 @@
-// Quantitative invisibility (occlusion_level): how many occluding
-// triangles lie between the eye and a point, counted by hand.
+// Visibility worked by hand: quantitative invisibility (occlusion_level),
+// how many occluding triangles lie between the eye and a point, and conv.
+// 5's touch tolerance where a line passes through a face.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "scenes.hpp"
 #include "stages.hpp"
 
 namespace {
@@ -159,4 +164,43 @@ TEST(OcclusionLevel, RenderDrawsThePiecesOfTheAskedLevels) {
     const std::vector<Piece> zero = line_pieces(0, 0, 1);
     ASSERT_EQ(zero.size(), 1u);
     EXPECT_NEAR(zero[0].x1, -25.0 / 9, 1e-9);
+}
+
+// conv. 5's touch tolerance on a grazing crossing, worked by hand: a LINES
+// segment from (-1, 0, 0.01) to (1, 0, -0.01), z = -0.01 x, passes under the
+// plate z = 0 at x = 0, seen orthographically from +Z (px = 200 + 100 x).
+// The plate hides it only where it is more than the tolerance tol = 1e-5 of
+// the diagonal in front along the ray, here straight down: 0.01 x > tol, so
+// the line is visible up to x = 100 tol and hidden after it.
+TEST(Visibility, TouchToleranceOnAGrazingCrossingWorkedByHand) {
+    for (int threads : {1, 2}) {
+        lw::Scene s;
+        lwtest::add_mesh(s, {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}}, {{{0, 1, 2}}, {{0, 2, 3}}});
+        const uint32_t a = uint32_t(s.positions.size()), id = uint32_t(s.instances.size());
+        s.positions.push_back({-1, 0, 0.01});
+        s.positions.push_back({1, 0, -0.01});
+        s.lines.push_back({{a, a + 1}, id});
+        s.instances.push_back({id, 1, a, 2, uint32_t(s.triangles.size()), 0});
+        const double tol = 1e-5 * std::sqrt(4.0 * 4.0 + 4.0 * 4.0 + 0.02 * 0.02);
+        const lw::Camera cam =
+            lw::make_camera(lw::make_frame({0, 0, 10}, {0, 0, -1}, {0, 1, 0}, false), true, 45, 2.0, 1e-3, 400, 400);
+        lw::RenderOptions opt;
+        opt.keep_hidden = true;
+        opt.threads = threads;
+        const lw::Drawing d = lw::render(s, cam, opt);
+        std::vector<Piece> line;
+        for (const lw::Polyline& p : d.lines)
+            if (p.kind == lw::EdgeKind::line) {
+                const double x0 = (p.points.front().x - 200) / 100, x1 = (p.points.back().x - 200) / 100;
+                line.push_back({std::min(x0, x1), std::max(x0, x1), 0, p.visible});
+            }
+        std::sort(line.begin(), line.end(), [](const Piece& p, const Piece& q) { return p.x0 < q.x0; });
+        ASSERT_EQ(line.size(), 2u);
+        EXPECT_TRUE(line[0].visible);
+        EXPECT_FALSE(line[1].visible);
+        EXPECT_NEAR(line[0].x0, -1.0, 1e-12);
+        EXPECT_NEAR(line[0].x1, 100 * tol, 1e-12);  // not at the crossing x = 0
+        EXPECT_NEAR(line[1].x0, 100 * tol, 1e-12);
+        EXPECT_NEAR(line[1].x1, 1.0, 1e-12);
+    }
 }
