@@ -6,11 +6,20 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "parallel.hpp"
 
 namespace lw {
+
+// An unsigned key that sorts as the float x does (negative ones reversed),
+// for sorting by a float with integer sorts and ties broken by an index.
+inline uint32_t float_order(float x) {
+    uint32_t b;
+    std::memcpy(&b, &x, 4);
+    return (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+}
 
 // The two-pass fill's middle step: per-range counts (count[w][c], items of
 // range w in cell c) become write offsets, count[w][c] where range w starts

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <numeric>
 
 #include <glm/geometric.hpp>
@@ -208,12 +207,7 @@ double min_sine2(double deg) {
 }
 
 // A key that sorts as the float x does (then by i).
-uint64_t sort_key(float x, uint32_t i) {
-    uint32_t b;
-    std::memcpy(&b, &x, 4);
-    b = (b & 0x80000000u) ? ~b : (b | 0x80000000u);
-    return (uint64_t(b) << 32) | i;
-}
+uint64_t sort_key(float x, uint32_t i) { return (uint64_t(float_order(x)) << 32) | i; }
 
 }  // namespace
 

@@ -41,17 +41,9 @@ RayHit ray_triangle_within(dvec3 R, dvec3 d, dvec3 Q1, dvec3 Q2, dvec3 Q3, dvec3
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace lw {
 namespace {
-
-// An unsigned key that sorts as the float x does.
-uint32_t float_order(float x) {
-    uint32_t b;
-    std::memcpy(&b, &x, 4);
-    return (b & 0x80000000u) ? ~b : (b | 0x80000000u);
-}
 
 // Cell size for n items spread over the image: a few items per cell.
 double cell_size_for(const Camera& cam, size_t n) {
