@@ -67,12 +67,13 @@ void print_stats(const lw::RenderStats& s, double load_s, double write_s) {
                  "intersect   %8.3f s  intersection segments %zu (found beside edges and the occluder index: times overlap)\n"
                  "clip        %8.3f s  drawn edges in view %zu, outline edges %zu\n"
                  "index       %8.3f s  occluder and outline grids\n"
-                 "split+rays  %8.3f s  crossings %zu (and %zu behind, not cut), pierces %zu, touch cuts %zu, pieces %zu, rays %zu\n"
+                 "split+rays  %8.3f s  edges wholly behind one face %zu (not split), crossings %zu (and %zu behind, not cut), pierces %zu,"
+                 " touch cuts %zu, pieces %zu, rays %zu\n"
                  "output      %8.3f s  polylines %zu, points %zu; lines shortened or dropped as duplicate strokes %zu\n",
                  load_s, s.triangles, s.vertices, s.seconds_edges, s.edges, s.by_kind[0], s.by_kind[1],
                  s.by_kind[2], s.by_kind[3], s.by_kind[4], s.by_kind[5], s.by_kind[6], s.paired_tjunctions, s.in_face_edges,
                  s.drawn_edges, s.seconds_intersections, s.intersection_segments, s.seconds_clip,
-                 s.drawn_in_view, s.outline_edges, s.seconds_index, s.seconds_split_visibility, s.crossings,
+                 s.drawn_in_view, s.outline_edges, s.seconds_index, s.seconds_split_visibility, s.hidden_whole, s.crossings,
                  s.crossings_behind, s.pierces, s.band_cuts, s.pieces, s.rays,
                  write_s, s.polylines, s.points, s.duplicate_lines);
 }

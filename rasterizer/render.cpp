@@ -29,9 +29,10 @@ void timed(double& seconds, Stage&& stage) {
 
 // Stage 6 and 7 for one edge: a ray per piece, then neighbouring pieces of
 // equal visibility (or, counting levels, equal level) merged into one polyline.
+// `known_hidden`: every piece is hidden (hidden_whole), no ray needed.
 void visible_runs(const EdgeSet& edges, const Camera& cam, const ClippedEdge& e, const Occluders& occ,
-                  const std::vector<double>& taus, const RenderOptions& opt, std::vector<Polyline>& out,
-                  RenderStats& stats) {
+                  const std::vector<double>& taus, const RenderOptions& opt, bool known_hidden,
+                  std::vector<Polyline>& out, RenderStats& stats) {
     const Edge& edge = edges.edges[e.edge];
     const uint32_t* inc = edges.incident.data() + edge.first_incident;
     const bool levels = opt.max_level >= 0;
@@ -49,9 +50,10 @@ void visible_runs(const EdgeSet& edges, const Camera& cam, const ClippedEdge& e,
     for (size_t i = 0; i + 1 < taus.size(); ++i) {
         const double mid = 0.5 * (taus[i] + taus[i + 1]);  // the piece's midpoint
         const dvec3 P = point_at(cam, e, mid);
-        const int level = levels ? occlusion_level(occ, P, pixel(mid), inc, edge.incident_count, opt.max_level)
-                                 : int(is_hidden(occ, P, pixel(mid), inc, edge.incident_count, hint));
-        ++stats.rays;
+        const int level = known_hidden ? 1
+                          : levels     ? occlusion_level(occ, P, pixel(mid), inc, edge.incident_count, opt.max_level)
+                                       : int(is_hidden(occ, P, pixel(mid), inc, edge.incident_count, hint));
+        stats.rays += !known_hidden;
         ++stats.pieces;
         if (i == 0) run_level = level;
         if (level != run_level) {
@@ -61,6 +63,13 @@ void visible_runs(const EdgeSet& edges, const Camera& cam, const ClippedEdge& e,
         }
     }
     emit(taus[run_start], taus.back(), run_level);
+}
+
+// Is the whole drawn part of e behind one face (hidden_whole)?
+bool hidden_behind_one_face(const EdgeSet& edges, const ClippedEdge& e, const Occluders& occ) {
+    const Edge& edge = edges.edges[e.edge];
+    return hidden_whole(occ, e, e.pa + e.tau0 * (e.pb - e.pa), e.pa + e.tau1 * (e.pb - e.pa),
+                        edges.incident.data() + edge.first_incident, edge.incident_count);
 }
 
 // Stage 5 seen alone: every piece as a polyline of its own.
@@ -106,9 +115,15 @@ void split_and_test(const Scene& scene, const Camera& cam, const EdgeSet& edges,
     parallel_chunks(drawn.size(), workers, kChunk, [&](int w, size_t c, size_t lo, size_t hi) {
         SplitScratch& s = scratch[size_t(w)];
         for (size_t i = lo; i < hi; ++i) {
+            if (opt.stage > 3 && opt.max_level < 0 && hidden_behind_one_face(edges, drawn[i], occ)) {
+                s.taus.assign({drawn[i].tau0, drawn[i].tau1});  // one piece, hidden: no cut can matter
+                ++chunk_counts[c].hidden_whole;
+                visible_runs(edges, cam, drawn[i], occ, s.taus, opt, true, chunk_lines[c], chunk_stats[c]);
+                continue;
+            }
             split_edge(scene, cam, edges, drawn[i], outlines, occ, s, s.taus, chunk_counts[c]);  // split (problem 3)
             if (opt.stage == 3) all_pieces(edges, drawn[i], s.taus, chunk_lines[c]);  // --stage 3: the pieces
-            else visible_runs(edges, cam, drawn[i], occ, s.taus, opt, chunk_lines[c], chunk_stats[c]);  // rays (problem 4), merge
+            else visible_runs(edges, cam, drawn[i], occ, s.taus, opt, false, chunk_lines[c], chunk_stats[c]);  // rays (problem 4), merge
         }
         if (opt.progress) {
             const std::lock_guard<std::mutex> hold(progress_lock);
@@ -124,6 +139,7 @@ void split_and_test(const Scene& scene, const Camera& cam, const EdgeSet& edges,
         st.crossings_behind += chunk_counts[c].crossings_behind;
         st.pierces += chunk_counts[c].pierces;
         st.band_cuts += chunk_counts[c].band_cuts;
+        st.hidden_whole += chunk_counts[c].hidden_whole;
         st.rays += chunk_stats[c].rays;
         st.pieces += chunk_stats[c].pieces;
     }

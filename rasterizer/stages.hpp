@@ -186,6 +186,20 @@ struct OccItem {
         }
         return below && above;
     }
+    // Is pixel p more than 0.05 px inside every side of its image triangle
+    // (either winding)? Exact arithmetic on the float corners, which are
+    // within 0.01 px of the true ones (|x|, |y| < 1e5).
+    bool image_holds(dvec2 p) const {
+        if (!has_image) return false;
+        constexpr double kMargin = 0.05;
+        double dist[3];
+        for (int k = 0; k < 3; ++k) {
+            const int j = k == 2 ? 0 : k + 1;
+            dist[k] = ((double(px[j]) - px[k]) * (p.y - py[k]) - (double(py[j]) - py[k]) * (p.x - px[k])) * inv_len[k];
+        }
+        return (dist[0] > kMargin && dist[1] > kMargin && dist[2] > kMargin) ||
+               (dist[0] < -kMargin && dist[1] < -kMargin && dist[2] < -kMargin);
+    }
 };
 // An item's depth range and image box again, a few to a cache line: the
 // first, cheap filters of a candidate read only these.
@@ -237,6 +251,10 @@ bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident
 // for max_level >= 0.
 int occlusion_level(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident,
                     int max_level);
+// Is the whole drawn part P1-P2 of edge e hidden by one face, for certain?
+// A shortcut before splitting (false says nothing); `incident` as above.
+bool hidden_whole(const Occluders& occ, const ClippedEdge& e, dvec2 P1, dvec2 P2, const uint32_t* incident,
+                  uint32_t n_incident);
 
 // Calls f(i) once for every occluder item(i) that may meet the segment A-B
 // (image pa-pb): from the world grid when there is one, else the image grid;
@@ -294,6 +312,7 @@ struct SplitScratch {
 };
 struct SplitCounts {
     size_t crossings = 0, crossings_behind = 0, pierces = 0, band_cuts = 0;
+    size_t hidden_whole = 0;  // edges behind one face: not split
 };
 
 // The sorted, distinct parameters tau (on pa->pb) where drawn edge e is cut,

@@ -186,6 +186,7 @@ TEST(Render, LeftHandedDrawsTheSamePicture) {
 }
 
 TEST(Render, FastPathEqualsBruteForceOnRandomScenes) {
+    size_t hidden_whole = 0;  // edges the fast path did not split (behind one face)
     for (unsigned seed = 1; seed <= 12; ++seed) {
         const lw::Scene s = lwtest::random_boxes(seed, 25);
         const bool ortho = seed % 4 == 0;
@@ -202,7 +203,9 @@ TEST(Render, FastPathEqualsBruteForceOnRandomScenes) {
             EXPECT_EQ(a.lines[i].visible, b.lines[i].visible) << "seed " << seed;
         }
         EXPECT_GT(a.lines.size(), 20u);
+        hidden_whole += a.stats.hidden_whole;
     }
+    EXPECT_GT(hidden_whole, 20u);  // the shortcut was tested too
 }
 
 TEST(Edges, TJunctionChordInsideAFlatFaceIsNotDrawn) {

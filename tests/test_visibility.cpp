@@ -204,3 +204,58 @@ TEST(Visibility, TouchToleranceOnAGrazingCrossingWorkedByHand) {
         EXPECT_NEAR(line[1].x1, 1.0, 1e-12);
     }
 }
+
+namespace {
+
+// A line of its own (kind line) from a to b.
+void add_line(lw::Scene& s, lw::dvec3 a, lw::dvec3 b) {
+    const uint32_t v = uint32_t(s.positions.size()), id = uint32_t(s.instances.size());
+    s.positions.push_back(a);
+    s.positions.push_back(b);
+    s.lines.push_back({{v, v + 1}, id});
+    s.instances.push_back({id, 1, v, 2, uint32_t(s.triangles.size()), 0});
+}
+
+}  // namespace
+
+TEST(Visibility, AnEdgeWhollyBehindOneFaceIsNotSplitAndStaysHidden) {
+    // The plate z = 1 over [-1.5, 1.5]^2, its diagonal from (-1.5, -1.5) to
+    // (1.5, 1.5); triangle 0-1-2 holds the points with y < x. The eye looks
+    // down -z from z = 10 (perspective, the plate's image is 10/9 as large at z = 0).
+    for (bool ortho : {true, false}) {
+        SCOPED_TRACE(testing::Message() << "ortho " << ortho);
+        lw::Scene s;
+        lwtest::add_mesh(s, {{-1.5, -1.5, 1}, {1.5, -1.5, 1}, {1.5, 1.5, 1}, {-1.5, 1.5, 1}}, {{{0, 1, 2}}, {{0, 2, 3}}});
+        add_line(s, {0.5, -1, 0}, {1.4, 0.5, 0});  // A: inside triangle 0-1-2's image, behind it
+        add_line(s, {-1, 0.5, 0}, {1, -0.5, 0});   // B: across the diagonal: behind two faces, not one
+        add_line(s, {1, 0.5, 0}, {1.95, 0.5, 0});  // C: out from under the plate at x = 1.5 (5/3 perspective)
+        add_line(s, {0.2, -1.3, 1 - 1e-6}, {1.3, -1, 1 - 1e-6});  // D: as A, but within the touch tolerance (5e-5) of the plate
+        const lw::Camera cam =
+            lw::make_camera(lw::make_frame({0, 0, 10}, {0, 0, -1}, {0, 1, 0}, false), ortho, 45, 2.0, 1e-3, 400, 400);
+        lw::RenderOptions opt, brute;
+        opt.keep_hidden = brute.keep_hidden = true;
+        brute.brute = true;
+        const lw::Drawing d = lw::render(s, cam, opt), b = lw::render(s, cam, brute);
+        EXPECT_EQ(d.stats.hidden_whole, 1u);  // A only
+        EXPECT_EQ(b.stats.hidden_whole, 0u);  // --brute never takes the shortcut
+        // Every line as the reference draws it: A and B hidden whole, C hidden
+        // then visible, D visible (a face within the tolerance does not hide).
+        ASSERT_EQ(d.lines.size(), b.lines.size());
+        for (size_t i = 0; i < d.lines.size(); ++i) {
+            EXPECT_EQ(d.lines[i].points, b.lines[i].points);
+            EXPECT_EQ(d.lines[i].visible, b.lines[i].visible);
+        }
+        std::vector<std::pair<double, bool>> line_runs;  // (first x, visible) of the kind-line runs
+        for (const lw::Polyline& p : d.lines)
+            if (p.kind == lw::EdgeKind::line) line_runs.push_back({p.points.front().x, p.visible});
+        ASSERT_EQ(line_runs.size(), 5u);
+        // The shortcut line has one piece and no ray: 4 lines, 5 pieces, 4 rays.
+        EXPECT_EQ(d.stats.pieces - b.stats.pieces, 0u);
+        EXPECT_EQ(b.stats.rays - d.stats.rays, 1u);
+        EXPECT_FALSE(line_runs[0].second);  // A
+        EXPECT_FALSE(line_runs[1].second);  // B
+        EXPECT_FALSE(line_runs[2].second);  // C, under the plate
+        EXPECT_TRUE(line_runs[3].second);   // C, beyond it
+        EXPECT_TRUE(line_runs[4].second);   // D
+    }
+}
