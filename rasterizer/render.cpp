@@ -66,10 +66,10 @@ void visible_runs(const EdgeSet& edges, const Camera& cam, const ClippedEdge& e,
 }
 
 // Is the whole drawn part of e behind one face (hidden_whole)?
-bool hidden_behind_one_face(const EdgeSet& edges, const ClippedEdge& e, const Occluders& occ) {
+bool hidden_behind_one_face(const EdgeSet& edges, const ClippedEdge& e, const Occluders& occ, uint32_t& hint) {
     const Edge& edge = edges.edges[e.edge];
     return hidden_whole(occ, e, e.pa + e.tau0 * (e.pb - e.pa), e.pa + e.tau1 * (e.pb - e.pa),
-                        edges.incident.data() + edge.first_incident, edge.incident_count);
+                        edges.incident.data() + edge.first_incident, edge.incident_count, hint);
 }
 
 // Stage 5 seen alone: every piece as a polyline of its own.
@@ -115,7 +115,7 @@ void split_and_test(const Scene& scene, const Camera& cam, const EdgeSet& edges,
     parallel_chunks(drawn.size(), workers, kChunk, [&](int w, size_t c, size_t lo, size_t hi) {
         SplitScratch& s = scratch[size_t(w)];
         for (size_t i = lo; i < hi; ++i) {
-            if (opt.stage > 3 && opt.max_level < 0 && hidden_behind_one_face(edges, drawn[i], occ)) {
+            if (opt.stage > 3 && opt.max_level < 0 && hidden_behind_one_face(edges, drawn[i], occ, s.cover_hint)) {
                 s.taus.assign({drawn[i].tau0, drawn[i].tau1});  // one piece, hidden: no cut can matter
                 ++chunk_counts[c].hidden_whole;
                 visible_runs(edges, cam, drawn[i], occ, s.taus, opt, true, chunk_lines[c], chunk_stats[c]);

@@ -253,8 +253,9 @@ int occlusion_level(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* inc
                     int max_level);
 // Is the whole drawn part P1-P2 of edge e hidden by one face, for certain?
 // A shortcut before splitting (false says nothing); `incident` as above.
+// `hint`: as for is_hidden (the face found last time is tried first).
 bool hidden_whole(const Occluders& occ, const ClippedEdge& e, dvec2 P1, dvec2 P2, const uint32_t* incident,
-                  uint32_t n_incident);
+                  uint32_t n_incident, uint32_t& hint);
 
 // Calls f(i) once for every occluder item(i) that may meet the segment A-B
 // (image pa-pb): from the world grid when there is one, else the image grid;
@@ -309,6 +310,7 @@ Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool b
 struct SplitScratch {
     SeenStamps seen_outlines, seen_tris;
     std::vector<double> betas, taus;
+    uint32_t cover_hint = 0xffffffffu;  // hidden_whole's last face
 };
 struct SplitCounts {
     size_t crossings = 0, crossings_behind = 0, pierces = 0, band_cuts = 0;
