@@ -298,7 +298,12 @@ bool hidden_whole(const Occluders& occ, const ClippedEdge& e, dvec2 P1, dvec2 P2
         if (std::find(incident, incident + n_incident, item.tri) != incident + n_incident) return false;
         return item.image_holds(P1) && item.image_holds(P2);
     };
-    if (hint < occ.items.size() && covers(hint)) return true;  // the face that hid the last edge
+    // P1's cell lists every face whose image holds P1, if P1 is on the grid
+    // (cell_of clamps): only then is the answer the same with or without the
+    // hint, the face that hid the last edge.
+    const bool on_grid = P1.x >= 0 && P1.y >= 0 && P1.x < occ.grid.nx * occ.grid.cell && P1.y < occ.grid.ny * occ.grid.cell;
+    if (!on_grid) return false;
+    if (hint < occ.items.size() && covers(hint)) return true;
     const size_t c = occ.grid.cell_of(P1);
     for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it) {
         if (occ.box(*it).s_lo >= s_front) break;  // nearest first: the rest start behind the limit
