@@ -38,65 +38,60 @@ double dist2_point_triangle(dvec3 p, dvec3 a, dvec3 b, dvec3 c) {
     return d2of(a + ab * (vb * denom) + ac * (vc * denom));
 }
 
-// A grid over one instance's triangles.
-Grid3 build_grid(const Scene& scene, const Instance& inst, const Bounds& box) {
-    Grid3 g(box.lo, box.hi, inst.triangle_count, 2.0);
-    g.cells.build_once(g.cell_count(), inst.triangle_count, [&](size_t i, auto emit) {
-        const Triangle& t = scene.triangles[inst.first_triangle + i];
-        const dvec3 p = scene.positions[t.v[0]], q = scene.positions[t.v[1]], r = scene.positions[t.v[2]];
-        g.for_box(glm::min(p, glm::min(q, r)), glm::max(p, glm::max(q, r)), emit);
-    });
-    return g;
-}
-
 }  // namespace
 
 std::vector<uint32_t> tjunction_partners(const Scene& scene, const std::vector<BoundaryEdge>& edges, int threads) {
     constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-    // A grid and a tolerance for every instance that has boundary edges.
-    struct Near {
-        Grid3 grid;
-        double tol = 0;
-    };
-    std::vector<std::unique_ptr<Near>> near(scene.instances.size());
-    std::vector<uint8_t> wanted(scene.instances.size(), 0);
-    for (const BoundaryEdge& be : edges) wanted[scene.triangles[be.tri].instance] = 1;
+    // The boundary edges of each instance (counted, then listed in edge order).
+    const size_t n_inst = scene.instances.size();
+    std::vector<uint32_t> start(n_inst + 1, 0), of_instance(edges.size());
+    for (const BoundaryEdge& be : edges) ++start[scene.triangles[be.tri].instance + 1];
+    for (size_t i = 0; i < n_inst; ++i) start[i + 1] += start[i];
+    {
+        std::vector<uint32_t> at(start.begin(), start.end() - 1);
+        for (uint32_t k = 0; k < edges.size(); ++k) of_instance[at[scene.triangles[edges[k].tri].instance]++] = k;
+    }
     std::vector<uint32_t> todo;
-    for (uint32_t ii = 0; ii < wanted.size(); ++ii)
-        if (wanted[ii]) todo.push_back(ii);
-    parallel_chunks(todo.size(), threads, 1, [&](int, size_t, size_t lo, size_t hi) {  // one instance a chunk
+    for (uint32_t ii = 0; ii < n_inst; ++ii)
+        if (start[ii + 1] > start[ii]) todo.push_back(ii);
+    // Each edge's nearest other triangle of its instance within the
+    // tolerance, one instance a chunk: the edges' midpoints in a grid, and
+    // every triangle, grown by the tolerance, asks the cells it covers. Each
+    // (edge, triangle) pair is measured once; the nearest wins, ties broken
+    // by triangle order, so the order of the asking does not matter.
+    std::vector<uint32_t> partner(edges.size(), kNone);
+    parallel_chunks(todo.size(), threads, 1, [&](int, size_t, size_t lo, size_t hi) {
+        std::vector<dvec3> mid;
+        std::vector<double> best;
         for (size_t k = lo; k < hi; ++k) {
             const Instance& inst = scene.instances[todo[k]];
+            const uint32_t* mine = of_instance.data() + start[todo[k]];
+            const size_t n = start[todo[k] + 1] - start[todo[k]];
             const Bounds box = instance_bounds(scene, inst);
             // conv. 4's 1e-4 of the diagonal, or more for quantized data: two
             // vertices each off by position_error move the midpoint and the triangle apart.
             const double tol = std::max(1e-4 * box.diagonal(), 2.0 * inst.position_error);
-            near[todo[k]] = std::make_unique<Near>(Near{build_grid(scene, inst, box), tol});
-        }
-    });
-    // Each edge's nearest other triangle within the tolerance, in parallel. A
-    // triangle met in several cells is measured again: the minimum is the same.
-    std::vector<uint32_t> partner(edges.size(), kNone);
-    parallel_chunks(edges.size(), threads, 1024, [&](int, size_t, size_t lo, size_t hi) {
-        for (size_t k = lo; k < hi; ++k) {
-            const BoundaryEdge& be = edges[k];
-            const Instance& inst = scene.instances[scene.triangles[be.tri].instance];
-            const Near& nr = *near[scene.triangles[be.tri].instance];
-            const dvec3 M = 0.5 * (scene.positions[be.a] + scene.positions[be.b]);  // midpoint of AB
-            double best = nr.tol * nr.tol;
-            uint32_t best_tri = kNone;
-            nr.grid.for_box(M - dvec3(nr.tol), M + dvec3(nr.tol), [&](size_t c) {
-                for (const uint32_t* it = nr.grid.cells.begin(c); it != nr.grid.cells.end(c); ++it) {
-                    const uint32_t tri = inst.first_triangle + *it;
-                    if (tri == be.tri) continue;  // T is not ABC itself
-                    const Triangle& T = scene.triangles[tri];
-                    const double d2 = dist2_point_triangle(M, scene.positions[T.v[0]],
-                                                           scene.positions[T.v[1]], scene.positions[T.v[2]]);
-                    // nearest T; ties broken by primitive order, then triangle order
-                    if (d2 < best || (d2 == best && tri < best_tri)) { best = d2; best_tri = tri; }
-                }
-            });
-            partner[k] = best_tri;
+            mid.resize(n);
+            for (size_t e = 0; e < n; ++e)
+                mid[e] = 0.5 * (scene.positions[edges[mine[e]].a] + scene.positions[edges[mine[e]].b]);  // midpoint of AB
+            best.assign(n, tol * tol);
+            Grid3 grid(box.lo, box.hi, inst.triangle_count, 2.0);
+            grid.cells.build(grid.cell_count(), n, [&](size_t e, auto emit) { grid.for_box(mid[e], mid[e], emit); });
+            for (uint32_t i = 0; i < inst.triangle_count; ++i) {
+                const uint32_t tri = inst.first_triangle + i;
+                const Triangle& T = scene.triangles[tri];
+                const dvec3 p = scene.positions[T.v[0]], q = scene.positions[T.v[1]], r = scene.positions[T.v[2]];
+                grid.for_box(glm::min(p, glm::min(q, r)) - dvec3(tol), glm::max(p, glm::max(q, r)) + dvec3(tol), [&](size_t c) {
+                    for (const uint32_t* it = grid.cells.begin(c); it != grid.cells.end(c); ++it) {
+                        const uint32_t e = *it;
+                        if (tri == edges[mine[e]].tri) continue;  // T is not ABC itself
+                        const double d2 = dist2_point_triangle(mid[e], p, q, r);
+                        // nearest T; ties broken by primitive order, then triangle order
+                        uint32_t& best_tri = partner[mine[e]];
+                        if (d2 < best[e] || (d2 == best[e] && tri < best_tri)) best[e] = d2, best_tri = tri;
+                    }
+                });
+            }
         }
     });
     return partner;
