@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -342,11 +343,18 @@ std::vector<uint8_t> encode_rgba(const std::vector<uint8_t>& rgba, int w, int h,
     parallel_chunks(size_t(h), threads, kRows, [&](int, size_t k, size_t y0, size_t y1) {
         std::vector<uint8_t> raw((y1 - y0) * row_bytes);
         for (size_t y = y0; y < y1; ++y) {
-            uint8_t* row = raw.data() + (y - y0) * row_bytes;
-            const uint8_t* src = rgba.data() + y * stride;
-            const uint8_t* up = y == 0 ? src : src - stride;  // (src[x - stride] wrapped a size_t: UB the sanitizer flags)
+            uint8_t* __restrict row = raw.data() + (y - y0) * row_bytes;
+            const uint8_t* __restrict src = rgba.data() + y * stride;
             row[0] = y == 0 ? 0 : 2;
-            for (size_t x = 0; x < stride; ++x) row[1 + x] = uint8_t(src[x] - (y == 0 ? 0 : up[x]));
+            if (y == 0) {
+                std::memcpy(row + 1, src, stride);
+                continue;
+            }
+            // (A loop the compiler vectorizes: no aliasing, no branch, and a
+            // local bound, which a byte store could not change.)
+            const uint8_t* __restrict up = src - stride;
+            const size_t n = stride;
+            for (size_t x = 0; x < n; ++x) row[1 + x] = uint8_t(src[x] - up[x]);
         }
         length[k] = uLong(raw.size());
         adler[k] = adler32(adler32(0L, Z_NULL, 0), raw.data(), uInt(raw.size()));
@@ -406,13 +414,12 @@ std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vect
         throw Error("png: invalid image size " + std::to_string(w) + "x" + std::to_string(h));
     // Background, or transparent black.
     std::vector<uint8_t> rgba(static_cast<size_t>(w) * h * 4, 0);
-    if (s.background && s.background->a != 0)
-        for (size_t p = 0; p < rgba.size(); p += 4) {
-            rgba[p] = s.background->r;
-            rgba[p + 1] = s.background->g;
-            rgba[p + 2] = s.background->b;
-            rgba[p + 3] = s.background->a;
-        }
+    if (s.background && s.background->a != 0) {
+        const uint8_t px[4] = {s.background->r, s.background->g, s.background->b, s.background->a};
+        for (size_t p = 0; p < 4; ++p) rgba[p] = px[p];
+        for (size_t done = 4; done < rgba.size(); done *= 2)  // (doubling copies: memcpy speed)
+            std::memcpy(rgba.data() + done, rgba.data(), std::min(done, rgba.size() - done));
+    }
     if (s.shade) draw_shade(rgba, w, h, *s.shade);  // --shade: the faces over the background
     // Hidden layer (dashed) underneath, then the visible layer.
     MaskLayer m{w, h, std::vector<uint16_t>(static_cast<size_t>(w) * h)};
