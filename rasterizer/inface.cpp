@@ -102,7 +102,16 @@ size_t settle_in_face_edges(const Scene& scene, const Camera& cam, double diagon
     // A hash grid of the probes; each triangle looks in the cells its box covers.
     const Bounds box = scene_bounds(scene);
     const double h = std::max(diagonal / 128.0, 1e-300);
-    auto cell = [&](dvec3 p) { return glm::i64vec3(glm::floor((p - box.lo) / h)); };
+    // floor((p - lo)/h) by truncation and a step down (std::floor is a
+    // library call on baseline x86-64); the values stay within about 130.
+    auto floor64 = [](double v) {
+        const int64_t i = int64_t(v);
+        return i - int64_t(v < double(i));
+    };
+    auto cell = [&](dvec3 p) {
+        const dvec3 q = (p - box.lo) / h;
+        return glm::i64vec3(floor64(q.x), floor64(q.y), floor64(q.z));
+    };
     std::unordered_map<uint64_t, std::vector<uint32_t>> grid;
     for (uint32_t i = 0; i < probes.size(); ++i) {
         const glm::i64vec3 c = cell(probes[i].Q);
