@@ -67,7 +67,7 @@ void print_stats(const lw::RenderStats& s, double load_s, double write_s) {
                  "intersect   %8.3f s  intersection segments %zu (found beside edges and the occluder index: times overlap)\n"
                  "clip        %8.3f s  drawn edges in view %zu, outline edges %zu\n"
                  "index       %8.3f s  occluder and outline grids\n"
-                 "split+rays  %8.3f s  edges wholly behind one face %zu (not split), crossings %zu (and %zu behind, not cut), pierces %zu,"
+                 "split+rays  %8.3f s  edges wholly under nearer faces %zu (not split), crossings %zu (and %zu behind, not cut), pierces %zu,"
                  " touch cuts %zu, pieces %zu, rays %zu\n"
                  "output      %8.3f s  polylines %zu, points %zu; lines shortened or dropped as duplicate strokes %zu\n",
                  load_s, s.triangles, s.vertices, s.seconds_edges, s.edges, s.by_kind[0], s.by_kind[1],

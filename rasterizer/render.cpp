@@ -65,10 +65,11 @@ void visible_runs(const EdgeSet& edges, const Camera& cam, const ClippedEdge& e,
     emit(taus[run_start], taus.back(), run_level);
 }
 
-// Is the whole drawn part of e behind one face (hidden_whole)?
-bool hidden_behind_one_face(const EdgeSet& edges, const ClippedEdge& e, const Occluders& occ, uint32_t& hint) {
+// Is the whole drawn part of e behind faces (hidden_whole)?
+bool hidden_behind_faces(const EdgeSet& edges, size_t triangle_edges, const ClippedEdge& e, const Occluders& occ,
+                         uint32_t& hint) {
     const Edge& edge = edges.edges[e.edge];
-    return hidden_whole(occ, e, e.pa + e.tau0 * (e.pb - e.pa), e.pa + e.tau1 * (e.pb - e.pa),
+    return hidden_whole(occ, edges, triangle_edges, e, e.pa + e.tau0 * (e.pb - e.pa), e.pa + e.tau1 * (e.pb - e.pa),
                         edges.incident.data() + edge.first_incident, edge.incident_count, hint);
 }
 
@@ -112,10 +113,11 @@ void split_and_test(const Scene& scene, const Camera& cam, const EdgeSet& edges,
     std::vector<SplitCounts> chunk_counts(chunk_lines.size());
     std::mutex progress_lock;
     size_t done = 0;
+    const size_t triangle_edges = triangle_edge_count(edges);
     parallel_chunks(drawn.size(), workers, kChunk, [&](int w, size_t c, size_t lo, size_t hi) {
         SplitScratch& s = scratch[size_t(w)];
         for (size_t i = lo; i < hi; ++i) {
-            if (opt.stage > 3 && opt.max_level < 0 && hidden_behind_one_face(edges, drawn[i], occ, s.cover_hint)) {
+            if (opt.stage > 3 && opt.max_level < 0 && hidden_behind_faces(edges, triangle_edges, drawn[i], occ, s.cover_hint)) {
                 s.taus.assign({drawn[i].tau0, drawn[i].tau1});  // one piece, hidden: no cut can matter
                 ++chunk_counts[c].hidden_whole;
                 visible_runs(edges, cam, drawn[i], occ, s.taus, opt, true, chunk_lines[c], chunk_stats[c]);

@@ -251,11 +251,16 @@ bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident
 // for max_level >= 0.
 int occlusion_level(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident,
                     int max_level);
-// Is the whole drawn part P1-P2 of edge e hidden by one face, for certain?
-// A shortcut before splitting (false says nothing); `incident` as above.
-// `hint`: as for is_hidden (the face found last time is tried first).
-bool hidden_whole(const Occluders& occ, const ClippedEdge& e, dvec2 P1, dvec2 P2, const uint32_t* incident,
-                  uint32_t n_incident, uint32_t& hint);
+// Is the whole drawn part P1-P2 of edge e hidden, for certain (cover.cpp)?
+// True when faces nearer than the edge by more than the touch tolerance
+// cover its image: one face, or faces side by side across shared sides.
+// A shortcut before splitting (false says nothing); `incident` as above;
+// `triangle_edges` is triangle_edge_count(edges). `hint`: as for is_hidden
+// (the face found last time is tried first; the answer never depends on it).
+bool hidden_whole(const Occluders& occ, const EdgeSet& edges, size_t triangle_edges, const ClippedEdge& e, dvec2 P1,
+                  dvec2 P2, const uint32_t* incident, uint32_t n_incident, uint32_t& hint);
+// How many edges come first, sorted by (a, b): the triangle edges.
+size_t triangle_edge_count(const EdgeSet& edges);
 
 // Calls f(i) once for every occluder item(i) that may meet the segment A-B
 // (image pa-pb): from the world grid when there is one, else the image grid;

@@ -275,46 +275,6 @@ bool is_hidden(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident
     });
 }
 
-// Is the whole drawn part P1-P2 of edge e behind one face (conv. 5)? True
-// only when a triangle that is not the edge's own lies wholly nearer than
-// the edge by more than the touch tolerance and its image holds P1 and P2
-// (so every point between) 0.05 px inside each side: then the ray of
-// problem 4 from every point of the edge meets that triangle, and every
-// piece is hidden whatever cuts it. A shortcut only; false says nothing.
-bool hidden_whole(const Occluders& occ, const ClippedEdge& e, dvec2 P1, dvec2 P2, const uint32_t* incident,
-                  uint32_t n_incident, uint32_t& hint) {
-    if (occ.brute || !occ.depth_ranked) return false;
-    const double s_min = std::min(e.sA, e.sB), s_max = std::max(e.sA, e.sB);
-    // Nearer than every point of the edge by more than the tolerance (and by
-    // a part of its depth, so that the hit is not at either end of the ray).
-    const double s_front = std::min(s_min - 2.0 * occ.near_touch, s_min - 1e-6 * s_max);
-    if (!(s_front > 0.0)) return false;
-    const dvec2 lo = glm::min(P1, P2), hi = glm::max(P1, P2);
-    auto covers = [&](uint32_t i) {
-        const OccBox b = occ.box(i);
-        if (!(b.s_hi < s_front) || b.x_lo > lo.x || b.y_lo > lo.y || b.x_hi < hi.x || b.y_hi < hi.y) return false;
-        const OccItem& item = occ.item(i);
-        if (!item.has_image || !(double(item.s_lo) > 1e-6 * s_max)) return false;
-        if (std::find(incident, incident + n_incident, item.tri) != incident + n_incident) return false;
-        return item.image_holds(P1) && item.image_holds(P2);
-    };
-    // P1's cell lists every face whose image holds P1, if P1 is on the grid
-    // (cell_of clamps): only then is the answer the same with or without the
-    // hint, the face that hid the last edge.
-    const bool on_grid = P1.x >= 0 && P1.y >= 0 && P1.x < occ.grid.nx * occ.grid.cell && P1.y < occ.grid.ny * occ.grid.cell;
-    if (!on_grid) return false;
-    if (hint < occ.items.size() && covers(hint)) return true;
-    const size_t c = occ.grid.cell_of(P1);
-    for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it) {
-        if (occ.box(*it).s_lo >= s_front) break;  // nearest first: the rest start behind the limit
-        if (covers(*it)) {
-            hint = *it;
-            return true;
-        }
-    }
-    return false;
-}
-
 int occlusion_level(const Occluders& occ, dvec3 P, dvec2 px, const uint32_t* incident, uint32_t n_incident,
                     int max_level) {
     // Every hider, then sorted along the segment from the eye to P.

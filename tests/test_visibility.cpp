@@ -218,7 +218,7 @@ void add_line(lw::Scene& s, lw::dvec3 a, lw::dvec3 b) {
 
 }  // namespace
 
-TEST(Visibility, AnEdgeWhollyBehindOneFaceIsNotSplitAndStaysHidden) {
+TEST(Visibility, AnEdgeWhollyBehindNearerFacesIsNotSplitAndStaysHidden) {
     // The plate z = 1 over [-1.5, 1.5]^2, its diagonal from (-1.5, -1.5) to
     // (1.5, 1.5); triangle 0-1-2 holds the points with y < x. The eye looks
     // down -z from z = 10 (perspective, the plate's image is 10/9 as large at z = 0).
@@ -226,20 +226,24 @@ TEST(Visibility, AnEdgeWhollyBehindOneFaceIsNotSplitAndStaysHidden) {
         SCOPED_TRACE(testing::Message() << "ortho " << ortho);
         lw::Scene s;
         lwtest::add_mesh(s, {{-1.5, -1.5, 1}, {1.5, -1.5, 1}, {1.5, 1.5, 1}, {-1.5, 1.5, 1}}, {{{0, 1, 2}}, {{0, 2, 3}}});
+        // Two more plates at z = 1 over y in [1.6, 1.9], abutting at x = 0 but not welded.
+        lwtest::add_mesh(s, {{-1.5, 1.6, 1}, {0, 1.6, 1}, {0, 1.9, 1}, {-1.5, 1.9, 1}}, {{{0, 1, 2}}, {{0, 2, 3}}});
+        lwtest::add_mesh(s, {{0, 1.6, 1}, {1.5, 1.6, 1}, {1.5, 1.9, 1}, {0, 1.9, 1}}, {{{0, 1, 2}}, {{0, 2, 3}}});
         add_line(s, {0.5, -1, 0}, {1.4, 0.5, 0});  // A: inside triangle 0-1-2's image, behind it
-        add_line(s, {-1, 0.5, 0}, {1, -0.5, 0});   // B: across the diagonal: behind two faces, not one
+        add_line(s, {-1, 0.5, 0}, {1, -0.5, 0});   // B: across the diagonal, a side the two faces share
         add_line(s, {1, 0.5, 0}, {1.95, 0.5, 0});  // C: out from under the plate at x = 1.5 (5/3 perspective)
         add_line(s, {0.2, -1.3, 1 - 1e-6}, {1.3, -1, 1 - 1e-6});  // D: as A, but within the touch tolerance (5e-5) of the plate
+        add_line(s, {-1, 1.75, 0.9}, {1, 1.75, 0.9});  // F: under the abutting plates, across their seam: no shared side
         const lw::Camera cam =
             lw::make_camera(lw::make_frame({0, 0, 10}, {0, 0, -1}, {0, 1, 0}, false), ortho, 45, 2.0, 1e-3, 400, 400);
         lw::RenderOptions opt, brute;
         opt.keep_hidden = brute.keep_hidden = true;
         brute.brute = true;
         const lw::Drawing d = lw::render(s, cam, opt), b = lw::render(s, cam, brute);
-        EXPECT_EQ(d.stats.hidden_whole, 1u);  // A only
+        EXPECT_EQ(d.stats.hidden_whole, 2u);  // A and B
         EXPECT_EQ(b.stats.hidden_whole, 0u);  // --brute never takes the shortcut
-        // Every line as the reference draws it: A and B hidden whole, C hidden
-        // then visible, D visible (a face within the tolerance does not hide).
+        // Every line as the reference draws it: A, B and F hidden whole, C
+        // hidden then visible, D visible (a face within the tolerance does not hide).
         ASSERT_EQ(d.lines.size(), b.lines.size());
         for (size_t i = 0; i < d.lines.size(); ++i) {
             EXPECT_EQ(d.lines[i].points, b.lines[i].points);
@@ -248,14 +252,45 @@ TEST(Visibility, AnEdgeWhollyBehindOneFaceIsNotSplitAndStaysHidden) {
         std::vector<std::pair<double, bool>> line_runs;  // (first x, visible) of the kind-line runs
         for (const lw::Polyline& p : d.lines)
             if (p.kind == lw::EdgeKind::line) line_runs.push_back({p.points.front().x, p.visible});
-        ASSERT_EQ(line_runs.size(), 5u);
-        // The shortcut line has one piece and no ray: 4 lines, 5 pieces, 4 rays.
-        EXPECT_EQ(d.stats.pieces - b.stats.pieces, 0u);
-        EXPECT_EQ(b.stats.rays - d.stats.rays, 1u);
+        ASSERT_EQ(line_runs.size(), 6u);
+        // The shortcut lines have one piece each and no ray: A and B.
+        EXPECT_EQ(d.stats.pieces, b.stats.pieces);
+        EXPECT_EQ(b.stats.rays - d.stats.rays, 2u);
         EXPECT_FALSE(line_runs[0].second);  // A
         EXPECT_FALSE(line_runs[1].second);  // B
         EXPECT_FALSE(line_runs[2].second);  // C, under the plate
         EXPECT_TRUE(line_runs[3].second);   // C, beyond it
         EXPECT_TRUE(line_runs[4].second);   // D
+        EXPECT_FALSE(line_runs[5].second);  // F: cut at the seam (the plates' boundaries), hidden on both sides: one run
+    }
+}
+
+TEST(Visibility, ShortcutUnderTessellatedFacesEqualsBruteForce) {
+    // A finely tessellated sphere and box in front of a grid of lines, all
+    // edges drawn: many lines lie under several faces side by side (walks
+    // across shared sides, fans, silhouettes). The shortcut must change nothing.
+    lw::Scene s;
+    lwtest::add_sphere(s, {0, 0, 0}, 1.0, 48, 24);
+    lwtest::add_box(s, {-1.8, -0.5, -0.6}, {-0.6, 0.7, 0.4});
+    for (int i = 0; i <= 20; ++i) {
+        const double u = -1.5 + 0.15 * i;
+        add_line(s, {u, -1.5, -2.0}, {u + 0.3, 1.5, -2.2});
+        add_line(s, {-1.5, u, -2.1}, {1.5, u - 0.2, -1.9});
+    }
+    for (bool ortho : {false, true}) {
+        SCOPED_TRACE(testing::Message() << "ortho " << ortho);
+        const lw::Camera cam = lw::make_camera(
+            lw::make_frame({0.4, 0.3, 6}, lw::dvec3(0.0) - lw::dvec3(0.4, 0.3, 6), {0, 1, 0}, false), ortho, 40, 3.5, 1e-3, 500, 500);
+        lw::RenderOptions fast, brute;
+        fast.keep_hidden = brute.keep_hidden = true;
+        fast.all_edges = brute.all_edges = true;
+        brute.brute = true;
+        const lw::Drawing a = lw::render(s, cam, fast), b = lw::render(s, cam, brute);
+        ASSERT_EQ(a.lines.size(), b.lines.size());
+        for (size_t i = 0; i < a.lines.size(); ++i) {
+            EXPECT_EQ(a.lines[i].points, b.lines[i].points);
+            EXPECT_EQ(a.lines[i].visible, b.lines[i].visible);
+        }
+        EXPECT_GT(a.stats.hidden_whole, 1000u);
     }
 }

@@ -257,7 +257,7 @@ struct RenderStats {
     size_t outline_edges = 0, crossings = 0, pierces = 0, pieces = 0, rays = 0;
     size_t crossings_behind = 0;  // crossings with an outline behind the edge: no cut needed
     size_t band_cuts = 0;         // cuts where a face passing in front reaches the touch tolerance
-    size_t hidden_whole = 0;      // drawn edges wholly behind one face: neither split nor tested by rays
+    size_t hidden_whole = 0;      // drawn edges wholly under nearer faces: neither split nor tested by rays
     size_t polylines = 0, points = 0;
     size_t in_face_edges = 0;     // boundary edges found inside a surface: wire now, not drawn
     size_t duplicate_lines = 0;   // lines shortened or dropped because another drew the same stroke
