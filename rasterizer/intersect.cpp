@@ -133,13 +133,14 @@ struct Span {
 // A uniform grid of cubic cells (at most 1024 a side) with flat cell lists:
 // cell c holds items[start[c] .. start[c+1]), ascending.
 struct TriGrid {
-    double lo[3] = {0, 0, 0}, h = 1;
+    double lo[3] = {0, 0, 0}, h = 1, inv_h = 1;  // (1/h: a product per coordinate, not a division)
     int n[3] = {1, 1, 1};
     std::vector<Span> spans;  // each item's cells
     std::vector<uint32_t> start, items;
 
-    // (x >= lo[k] for every box corner: truncation is the floor.)
-    int16_t index(float x, int k) const { return int16_t(std::clamp(int((double(x) - lo[k]) / h), 0, n[k] - 1)); }
+    // (x >= lo[k] for every box corner: truncation is the floor. Any
+    // monotonic binning finds every pair once: the spans use the same one.)
+    int16_t index(float x, int k) const { return int16_t(std::clamp(int((double(x) - lo[k]) * inv_h), 0, n[k] - 1)); }
     size_t cell(int x, int y, int z) const { return (size_t(z) * n[1] + y) * n[0] + x; }
     size_t cells() const { return size_t(n[0]) * n[1] * n[2]; }
     template <class F>
@@ -171,6 +172,7 @@ TriGrid make_grid(const std::vector<Box>& boxes, int threads) {
     const double volume = std::max(ext[0], longest * 1e-3) * std::max(ext[1], longest * 1e-3) *
                           std::max(ext[2], longest * 1e-3);
     g.h = std::max({2.0 * side[side.size() / 2], std::cbrt(volume / (4.0 * double(boxes.size()))), longest / 1024.0});
+    g.inv_h = 1.0 / g.h;
     for (int k = 0; k < 3; ++k) {
         g.lo[k] = lo[k];
         g.n[k] = std::clamp(int(std::ceil(ext[k] / g.h)), 1, 1024);
@@ -277,6 +279,13 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
         for (size_t c = c_lo; c < c_hi; ++c) {
             const uint32_t k = grid.start[c + 1] - grid.start[c];
             if (k < 2) continue;
+            if (!within_surface) {  // one surface here: nothing crosses (most cells; no need to gather them)
+                const uint32_t* cell_items = grid.items.data() + grid.start[c];
+                const uint32_t s0 = ranked_items[cell_items[0]].surface;
+                uint32_t q = 1;
+                while (q < k && ranked_items[cell_items[q]].surface == s0) ++q;
+                if (q == k) continue;
+            }
             const int here[3] = {int(c % grid.n[0]), int(c / grid.n[0] % grid.n[1]), int(c / grid.n[0] / grid.n[1])};
             items.resize(k);
             for (auto* v : {&xlo, &xhi, &ylo, &yhi, &zlo, &zhi}) v->resize(k);
