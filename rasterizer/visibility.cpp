@@ -172,17 +172,26 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
         const dvec2 a = px[T.v[0]], b = px[T.v[1]], c = px[T.v[2]];
         const double orient = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) >= 0 ? 1.0 : -1.0;
         const dvec2 corner[3] = {a, b, c};
-        occ.grid.for_box(dvec2(it.x_lo, it.y_lo), dvec2(it.x_hi, it.y_hi), [&](size_t cell) {
-            const double x0 = double(cell % size_t(occ.grid.nx)) * occ.grid.cell, y0 = double(cell / size_t(occ.grid.nx)) * occ.grid.cell;
-            for (int k = 0; k < 3; ++k) {
-                const dvec2 p = corner[k], q = corner[(k + 1) % 3];
-                const dvec2 e = orient * (q - p);
-                // The cell corner farthest inside this side; the cell misses if even it is outside.
-                const double fx = e.y < 0 ? x0 + occ.grid.cell : x0, fy = e.x > 0 ? y0 + occ.grid.cell : y0;
-                if (e.x * (fy - p.y) - e.y * (fx - p.x) < -1e-6 * (std::abs(e.x) + std::abs(e.y))) return;
+        dvec2 e[3];
+        double slack[3];
+        for (int k = 0; k < 3; ++k) {
+            e[k] = orient * (corner[(k + 1) % 3] - corner[k]);
+            slack[k] = -1e-6 * (std::abs(e[k].x) + std::abs(e[k].y));
+        }
+        // The cells of its box, row by row (as ImageGrid::for_box has them).
+        const double h = occ.grid.cell;
+        const int i0 = occ.grid.col(it.x_lo), i1 = occ.grid.col(it.x_hi), j0 = occ.grid.row(it.y_lo), j1 = occ.grid.row(it.y_hi);
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) {
+                const double x0 = double(i) * h, y0 = double(j) * h;
+                bool touches = true;
+                for (int k = 0; k < 3 && touches; ++k) {
+                    // The cell corner farthest inside this side; the cell misses if even it is outside.
+                    const double fx = e[k].y < 0 ? x0 + h : x0, fy = e[k].x > 0 ? y0 + h : y0;
+                    touches = !(e[k].x * (fy - corner[k].y) - e[k].y * (fx - corner[k].x) < slack[k]);
+                }
+                if (touches) emit(size_t(j) * size_t(occ.grid.nx) + size_t(i));
             }
-            emit(cell);
-        });
     };
     // With many queries to come, each triangle's cells are found once (and
     // kept meanwhile); with few, found twice (no memory for them).
