@@ -192,13 +192,13 @@ struct OccItem {
     bool image_holds(dvec2 p) const {
         if (!has_image) return false;
         constexpr double kMargin = 0.05;
-        double dist[3];
-        for (int k = 0; k < 3; ++k) {
+        auto dist = [&](int k) {
             const int j = k == 2 ? 0 : k + 1;
-            dist[k] = ((double(px[j]) - px[k]) * (p.y - py[k]) - (double(py[j]) - py[k]) * (p.x - px[k])) * inv_len[k];
-        }
-        return (dist[0] > kMargin && dist[1] > kMargin && dist[2] > kMargin) ||
-               (dist[0] < -kMargin && dist[1] < -kMargin && dist[2] < -kMargin);
+            return ((double(px[j]) - px[k]) * (p.y - py[k]) - (double(py[j]) - py[k]) * (p.x - px[k])) * inv_len[k];
+        };
+        // The first side's sign is the winding; the others must agree (a side that does not: outside).
+        const double d0 = dist(0), sign = d0 > 0 ? 1.0 : -1.0;
+        return sign * d0 > kMargin && sign * dist(1) > kMargin && sign * dist(2) > kMargin;
     }
 };
 // An item's depth range and image box again, a few to a cache line: the
