@@ -102,6 +102,7 @@ bool walk_covers(const Walk& w, FaceImage f, dvec2 P1, dvec2 P2) {
             if (!(d1[k] + t_in * (d2[k] - d1[k]) >= kMargin && d1[k] + t_out * (d2[k] - d1[k]) >= kMargin)) return false;
         }
         if (exit < 0) return true;
+        if (!(t_out >= t_in)) return false;  // (rounding at a sliver's corner: no way on)
         // Through the middle of a shared side into a face beyond it.
         const dvec2 X = P1 + t_out * (P2 - P1);
         const int k2 = exit == 2 ? 0 : exit + 1;
