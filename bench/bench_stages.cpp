@@ -146,6 +146,28 @@ void BM_Split(benchmark::State& state) {
     state.counters["edges/s"] = benchmark::Counter(double(p.drawn.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The shortcut before stage 5 alone (cover.cpp): is each drawn edge wholly
+// under nearer faces? One thread, with the last face as hint.
+void BM_Cover(benchmark::State& state) {
+    NEED_INPUT(state);
+    const Prepared& p = prepared();
+    const size_t triangle_edges = lw::triangle_edge_count(p.edges);
+    size_t covered = 0;
+    for (auto _ : state) {
+        uint32_t hint = lw::kNoHint;
+        covered = 0;
+        for (const lw::ClippedEdge& e : p.drawn) {
+            const lw::Edge& edge = p.edges.edges[e.edge];
+            covered += lw::hidden_whole(p.occ, p.edges, triangle_edges, e, e.pa + e.tau0 * (e.pb - e.pa),
+                                        e.pa + e.tau1 * (e.pb - e.pa), p.edges.incident.data() + edge.first_incident,
+                                        edge.incident_count, hint);
+        }
+        benchmark::DoNotOptimize(covered);
+    }
+    state.counters["edges/s"] = benchmark::Counter(double(p.drawn.size()), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["covered"] = double(covered);
+}
+
 // Stage 6 alone: one ray per piece of every drawn edge (pieces made once), one thread, with the last-hider hint.
 void BM_Rays(benchmark::State& state) {
     NEED_INPUT(state);
@@ -208,6 +230,7 @@ BENCHMARK(BM_Occluders)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TJunctions)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OutlineIndex)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Split)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cover)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rays)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Svg)->Unit(benchmark::kMillisecond);
