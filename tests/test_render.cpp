@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "linework/linework.hpp"
+#include "same_lines.hpp"
 #include "scenes.hpp"
 
 using lw::dvec2;
@@ -197,11 +198,8 @@ TEST(Render, FastPathEqualsBruteForceOnRandomScenes) {
         fast.all_edges = brute.all_edges = seed % 3 == 0;
         brute.brute = true;
         const lw::Drawing a = lw::render(s, cam, fast), b = lw::render(s, cam, brute);
-        ASSERT_EQ(a.lines.size(), b.lines.size()) << "seed " << seed;
-        for (size_t i = 0; i < a.lines.size(); ++i) {
-            EXPECT_EQ(a.lines[i].points, b.lines[i].points) << "seed " << seed;
-            EXPECT_EQ(a.lines[i].visible, b.lines[i].visible) << "seed " << seed;
-        }
+        SCOPED_TRACE(testing::Message() << "seed " << seed);
+        lwtest::expect_same_lines(a, b);
         EXPECT_GT(a.lines.size(), 20u);
         hidden_whole += a.stats.hidden_whole;
     }
@@ -269,11 +267,7 @@ TEST(Render, FastPathEqualsBruteForceOnASmoothMeshWithFewDrawnEdges) {
     brute.brute = true;
     const lw::Camera cam = look({2.5, 1.5, 4.0}, {0, 0, 0});
     const lw::Drawing a = lw::render(s, cam, fast), b = lw::render(s, cam, brute);
-    ASSERT_EQ(a.lines.size(), b.lines.size());
-    for (size_t i = 0; i < a.lines.size(); ++i) {
-        EXPECT_EQ(a.lines[i].points, b.lines[i].points);
-        EXPECT_EQ(a.lines[i].visible, b.lines[i].visible);
-    }
+    lwtest::expect_same_lines(a, b);
     EXPECT_GT(a.stats.pierces, 0u);
     EXPECT_GT(a.lines.size(), 100u);
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "same_lines.hpp"
 #include "scenes.hpp"
 #include "stages.hpp"
 
@@ -244,11 +245,7 @@ TEST(Visibility, AnEdgeWhollyBehindNearerFacesIsNotSplitAndStaysHidden) {
         EXPECT_EQ(b.stats.hidden_whole, 0u);  // --brute never takes the shortcut
         // Every line as the reference draws it: A, B and F hidden whole, C
         // hidden then visible, D visible (a face within the tolerance does not hide).
-        ASSERT_EQ(d.lines.size(), b.lines.size());
-        for (size_t i = 0; i < d.lines.size(); ++i) {
-            EXPECT_EQ(d.lines[i].points, b.lines[i].points);
-            EXPECT_EQ(d.lines[i].visible, b.lines[i].visible);
-        }
+        lwtest::expect_same_lines(d, b);
         std::vector<std::pair<double, bool>> line_runs;  // (first x, visible) of the kind-line runs
         for (const lw::Polyline& p : d.lines)
             if (p.kind == lw::EdgeKind::line) line_runs.push_back({p.points.front().x, p.visible});
@@ -286,11 +283,7 @@ TEST(Visibility, ShortcutUnderTessellatedFacesEqualsBruteForce) {
         fast.all_edges = brute.all_edges = true;
         brute.brute = true;
         const lw::Drawing a = lw::render(s, cam, fast), b = lw::render(s, cam, brute);
-        ASSERT_EQ(a.lines.size(), b.lines.size());
-        for (size_t i = 0; i < a.lines.size(); ++i) {
-            EXPECT_EQ(a.lines[i].points, b.lines[i].points);
-            EXPECT_EQ(a.lines[i].visible, b.lines[i].visible);
-        }
+        lwtest::expect_same_lines(a, b);
         EXPECT_GT(a.stats.hidden_whole, 1000u);
     }
 }
