@@ -315,11 +315,11 @@ Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool b
 struct SplitScratch {
     SeenStamps seen_outlines, seen_tris;
     std::vector<double> betas, taus;
-    uint32_t cover_hint = 0xffffffffu;  // hidden_whole's last face
+    uint32_t cover_hint = kNoHint;  // hidden_whole's last face
 };
 struct SplitCounts {
     size_t crossings = 0, crossings_behind = 0, pierces = 0, band_cuts = 0;
-    size_t hidden_whole = 0;  // edges behind one face: not split
+    size_t hidden_whole = 0;  // edges wholly under nearer faces: not split
 };
 
 // The sorted, distinct parameters tau (on pa->pb) where drawn edge e is cut,
