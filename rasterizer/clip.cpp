@@ -98,23 +98,50 @@ static void eye_plane_cuts(const Scene& scene, const Camera& cam, std::vector<Cl
 void clip_all(const Scene& scene, const Camera& cam, const EdgeSet& edges, double diagonal,
               std::vector<ClippedEdge>& drawn, std::vector<ClippedEdge>& outlines, int threads) {
     const double s_eye = 1e-9 * diagonal;
-    // Per chunk of edges, then the chunks' lists in order (the same for any thread count).
+    // Each chunk of edges writes into its own stretch of the two arrays (its
+    // first slot: the drawn / outline edges before it), then the stretches
+    // close up in order: the same lists for any thread count, and no array
+    // is grown or copied (fresh memory costs more than the clipping here).
     constexpr size_t kChunk = 1 << 14;
     const size_t n = edges.edges.size(), chunks = (n + kChunk - 1) / kChunk;
-    std::vector<std::vector<ClippedEdge>> chunk_drawn(chunks), chunk_outlines(chunks);
+    std::vector<size_t> first_drawn(chunks + 1, 0), first_outline(chunks + 1, 0), kept_drawn(chunks), kept_outline(chunks);
+    for (size_t k = 0; k < chunks; ++k) {
+        size_t d = 0, o = 0;
+        for (size_t i = k * kChunk; i < std::min(n, (k + 1) * kChunk); ++i) {
+            d += edges.edges[i].drawn;
+            o += edges.edges[i].outline;
+        }
+        first_drawn[k + 1] = first_drawn[k] + d;
+        first_outline[k + 1] = first_outline[k] + o;
+    }
+    const size_t drawn0 = drawn.size(), outlines0 = outlines.size();
+    drawn.resize(drawn0 + first_drawn[chunks]);
+    outlines.resize(outlines0 + first_outline[chunks]);
     parallel_chunks(n, threads, kChunk, [&](int, size_t k, size_t lo, size_t hi) {
+        ClippedEdge* d = drawn.data() + drawn0 + first_drawn[k];
+        ClippedEdge* o = outlines.data() + outlines0 + first_outline[k];
+        size_t nd = 0, no = 0;
         for (uint32_t i = uint32_t(lo); i < hi; ++i) {
             const Edge& e = edges.edges[i];
-            ClippedEdge c;
-            if (e.drawn && clip_edge(scene, edges, cam, i, cam.near, 0.0, c) && c.pa != c.pb && c.tau1 > c.tau0)
-                chunk_drawn[k].push_back(c);
-            if (e.outline && clip_edge(scene, edges, cam, i, s_eye, 1.0, c)) chunk_outlines[k].push_back(c);
+            ClippedEdge& c = d[nd];
+            if (e.drawn && clip_edge(scene, edges, cam, i, cam.near, 0.0, c) && c.pa != c.pb && c.tau1 > c.tau0) ++nd;
+            if (e.outline && clip_edge(scene, edges, cam, i, s_eye, 1.0, o[no])) ++no;
         }
+        kept_drawn[k] = nd;
+        kept_outline[k] = no;
     });
-    for (size_t k = 0; k < chunks; ++k) {
-        drawn.insert(drawn.end(), chunk_drawn[k].begin(), chunk_drawn[k].end());
-        outlines.insert(outlines.end(), chunk_outlines[k].begin(), chunk_outlines[k].end());
-    }
+    // Close up the stretches (each moves down, in order, so none overwrites another's unread slots).
+    auto close_up = [&](std::vector<ClippedEdge>& v, size_t base, const std::vector<size_t>& first, const std::vector<size_t>& kept) {
+        size_t end = base;
+        for (size_t k = 0; k < chunks; ++k) {
+            const ClippedEdge* from = v.data() + base + first[k];
+            if (v.data() + end != from) std::move(from, from + kept[k], v.data() + end);
+            end += kept[k];
+        }
+        v.resize(end);
+    };
+    close_up(drawn, drawn0, first_drawn, kept_drawn);
+    close_up(outlines, outlines0, first_outline, kept_outline);
     if (cam.orthographic) eye_plane_cuts(scene, cam, outlines);
 }
 
