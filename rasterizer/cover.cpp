@@ -139,7 +139,8 @@ bool hidden_whole(const Occluders& occ, const EdgeSet& edges, size_t triangle_ed
     // a part of its depth, so that the hit is not at either end of the ray).
     const double s_front = std::min(s_min - 2.0 * occ.near_touch, s_min - 1e-6 * s_max);
     if (!(s_front > 0.0)) return false;
-    // A face whose image holds P1; one that holds P2 too covers the segment.
+    // A face whose image holds P1 (its box holds the box lo-hi: one that
+    // holds P2 too covers the segment).
     auto holds_p1 = [&](uint32_t i, dvec2 box_lo, dvec2 box_hi) {
         const OccBox b = occ.box(i);
         if (!(b.s_hi < s_front) || b.x_lo > box_lo.x || b.y_lo > box_lo.y || b.x_hi < box_hi.x || b.y_hi < box_hi.y) return false;
@@ -149,26 +150,26 @@ bool hidden_whole(const Occluders& occ, const EdgeSet& edges, size_t triangle_ed
         return item.image_holds(P1);
     };
     const dvec2 lo = glm::min(P1, P2), hi = glm::max(P1, P2);
-    auto covers = [&](uint32_t i) { return holds_p1(i, lo, hi) && occ.item(i).image_holds(P2); };
     // P1's cell lists every face whose image holds P1, if P1 is on the grid
     // (cell_of clamps): only then is the answer the same with or without the
     // hint, the face that covered the last edge.
     const bool on_grid = P1.x >= 0 && P1.y >= 0 && P1.x < occ.grid.nx * occ.grid.cell && P1.y < occ.grid.ny * occ.grid.cell;
     if (!on_grid) return false;
-    if (hint < occ.items.size() && covers(hint)) return true;
+    if (hint < occ.items.size() && holds_p1(hint, lo, hi) && occ.item(hint).image_holds(P2)) return true;
+    // One pass over P1's cell, nearest first: a face holding the segment
+    // covers it; the first faces holding P1 start walks if none does.
     const size_t c = occ.grid.cell_of(P1);
+    uint32_t starts[kMaxStarts], n_starts = 0;
     for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it) {
         if (occ.box(*it).s_lo >= s_front) break;  // nearest first: the rest start behind the limit
-        if (covers(*it)) {
+        const bool start = n_starts < kMaxStarts;
+        if (!holds_p1(*it, start ? P1 : lo, start ? P1 : hi)) continue;
+        const OccBox b = occ.box(*it);
+        if (b.x_lo <= lo.x && b.y_lo <= lo.y && b.x_hi >= hi.x && b.y_hi >= hi.y && occ.item(*it).image_holds(P2)) {
             hint = *it;
             return true;
         }
-    }
-    // Else the first faces under P1 (nearest first) start walks.
-    uint32_t starts[kMaxStarts], n_starts = 0;
-    for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c) && n_starts < kMaxStarts; ++it) {
-        if (occ.box(*it).s_lo >= s_front) break;
-        if (holds_p1(*it, P1, P1)) starts[n_starts++] = occ.item(*it).tri;
+        if (start) starts[n_starts++] = occ.item(*it).tri;
     }
     // Faces side by side under it: a walk across their shared sides.
     const Walk w{*occ.scene, occ.cam, edges, triangle_edges, incident, n_incident, s_front, 1e-6 * s_max};
