@@ -25,4 +25,7 @@ Command add_diff_command(CLI::App& app);    // diff_command.cpp
 Command add_explain_command(CLI::App& app); // explain_command.cpp
 Command add_sheet_command(CLI::App& app);   // sheet_command.cpp
 
+// Tunes malloc for one batch job before anything is allocated (huge_pages.cpp).
+void setup_memory();
+
 }  // namespace lwcli

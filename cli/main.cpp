@@ -1,7 +1,5 @@
 // linework: the command line over the rasterizer library.
 // Exit status everywhere: 0 success, 1 failure, 2 usage error (one line on stderr).
-#include <malloc.h>
-
 #include <iostream>
 #include <memory>
 #include <string>
@@ -11,16 +9,7 @@
 #include "linework/linework.hpp"
 
 int main(int argc, char** argv) {
-    // One batch job: memory freed by a stage is reused by the next from the
-    // heap, not returned to the kernel and faulted in afresh (engine: 29k
-    // page faults -> 23k, 6% less CPU time). One arena for all threads, so
-    // what a worker frees the main thread reuses too (engine at 2 threads:
-    // peak 98.6 -> 73.9 MB, faults 11.7k -> 8.0k, system time 72 -> 46 ms;
-    // a fresh page costs about 1 ms a MB on this VM). The workers allocate
-    // per chunk, not per item, so they hardly wait on the arena's lock.
-    mallopt(M_MMAP_THRESHOLD, 1 << 30);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    mallopt(M_ARENA_MAX, 1);
+    lwcli::setup_memory();  // one heap on huge pages (huge_pages.cpp)
     CLI::App app{"linework: exact hidden-line drawings of glTF 2.0 scenes (SVG, PNG, JSON)", "linework"};
     app.set_version_flag("--version", std::string("linework ") + lw::kVersion);
     // The loader's caps (rasterizer/accessor.hpp): a file claiming more is refused before allocating.
