@@ -154,7 +154,7 @@ int run_render(const RenderArgs& a, const CLI::App& cmd) {
     }
 
     auto t0 = Clock::now();
-    const lw::Scene scene = lw::load_gltf(a.input);
+    const lw::Scene scene = lw::load_gltf(a.input, a.threads);
     const double load_s = std::chrono::duration<double>(Clock::now() - t0).count();
     for (const std::string& n : scene.notes) std::cerr << "linework: note: " << n << "\n";
     std::vector<std::string> notes;

@@ -81,7 +81,7 @@ int run_sheet(const SheetArgs& a, const CLI::App& cmd) {
     req.render.threads = a.threads;
 
     const auto t0 = Clock::now();
-    const lw::Scene scene = lw::load_gltf(a.input);
+    const lw::Scene scene = lw::load_gltf(a.input, a.threads);
     for (const std::string& n : scene.notes) std::cerr << "linework: note: " << n << "\n";
     const lw::Sheet sheet = lw::make_sheet(scene, req);
     for (const std::string& n : sheet.notes) std::cerr << "linework: note: " << n << "\n";

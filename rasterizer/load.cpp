@@ -11,6 +11,7 @@
 #include "accessor.hpp"
 #include "linework/linework.hpp"
 #include "load_bytes.hpp"
+#include "parallel.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -674,20 +675,71 @@ void check_placed_size(const Model& m, const std::vector<Placed>& order) {
     }
 }
 
-// Every placed node's camera and mesh instances, in walk order.
-void build(Scene& scene, const Model& m, const std::vector<Placed>& order) {
+// Every placed node's camera and mesh instances, in walk order. Instances
+// are welded side by side, a batch at a time (so that no more than a batch
+// is held twice), and appended in order.
+void build(Scene& scene, const Model& m, const std::vector<Placed>& order, int threads) {
     check_placed_size(m, order);
+    struct Job {
+        uint32_t node, mesh;
+        dmat4 world;
+    };
+    std::vector<Job> jobs;
     for (const Placed& p : order) {
         const NodeInfo& n = m.nodes[p.node];
         if (n.camera) scene.cameras.push_back(place_camera(m.cameras[*n.camera], p, *n.camera));
         if (!n.mesh) continue;
-        const std::vector<Geometry>& geo = m.meshes[*n.mesh];
-        if (n.instances.empty()) append_instance(scene, weld(geo, p.world, p.node), p.node, *n.mesh);
-        for (const dmat4& inst : n.instances) append_instance(scene, weld(geo, p.world * inst, p.node), p.node, *n.mesh);
+        if (n.instances.empty()) jobs.push_back({p.node, *n.mesh, p.world});
+        for (const dmat4& inst : n.instances) jobs.push_back({p.node, *n.mesh, p.world * inst});
+    }
+    constexpr size_t kBatch = 64;
+    std::vector<Welded> welded(std::min(jobs.size(), kBatch));
+    for (size_t first = 0; first < jobs.size(); first += kBatch) {
+        const size_t n = std::min(kBatch, jobs.size() - first);
+        parallel_each(n, threads, [&](size_t i) {
+            const Job& j = jobs[first + i];
+            welded[i] = weld(m.meshes[j.mesh], j.world, j.node);
+        });
+        for (size_t i = 0; i < n; ++i) {
+            append_instance(scene, welded[i], jobs[first + i].node, jobs[first + i].mesh);
+            welded[i] = Welded{};
+        }
     }
 }
 
-Scene load(std::span<const uint8_t> bytes, const std::string& name, const std::string& dir) {
+// Every mesh decoded, used or not, with its remarks in mesh order. Draco
+// meshes one after another, in order (they share the decoding budget);
+// the others side by side.
+std::vector<std::vector<Geometry>> decode_meshes(const Data& data, const std::vector<std::vector<PrimitiveRef>>& prims,
+                                                 int threads, std::vector<std::string>& notes) {
+    const size_t n = prims.size();
+    std::vector<std::vector<Geometry>> meshes(n);
+    std::vector<std::vector<std::string>> mesh_notes(n);
+    auto draco = [&](size_t i) {
+        return std::any_of(prims[i].begin(), prims[i].end(), [](const PrimitiveRef& p) { return bool(p.draco); });
+    };
+    gltf::DracoBudget budget, unused;
+    std::exception_ptr draco_error;
+    size_t draco_failed = n;
+    for (size_t i = 0; i < n && !draco_error; ++i) {
+        if (!draco(i)) continue;
+        try {
+            meshes[i] = decode_mesh(data, prims[i], uint32_t(i), budget, mesh_notes[i]);
+        } catch (...) {
+            draco_error = std::current_exception();
+            draco_failed = i;
+        }
+    }
+    // (Only a failure before the Draco one is thrown instead of it, as in one pass in order.)
+    parallel_each(draco_failed, threads, [&](size_t i) {
+        if (!draco(i)) meshes[i] = decode_mesh(data, prims[i], uint32_t(i), unused, mesh_notes[i]);
+    });
+    if (draco_error) std::rethrow_exception(draco_error);
+    for (std::vector<std::string>& v : mesh_notes) notes.insert(notes.end(), v.begin(), v.end());
+    return meshes;
+}
+
+Scene load(std::span<const uint8_t> bytes, const std::string& name, const std::string& dir, int threads) {
     const bool glb_name = std::filesystem::path(name).extension() == ".glb";
     const gltf::Container file = gltf::split_container(bytes, glb_name);  // GLB chunks, or all JSON
     const Json root = parse_json(file.json);                              // the document
@@ -697,14 +749,12 @@ Scene load(std::span<const uint8_t> bytes, const std::string& name, const std::s
     const auto prims = read_meshes(root, data);                           // checked references
     Scene scene;
     Model m;
-    gltf::DracoBudget budget;
-    for (uint32_t i = 0; i < prims.size(); ++i)                           // every mesh, used or not
-        m.meshes.push_back(decode_mesh(data, prims[i], i, budget, scene.notes));
+    m.meshes = decode_meshes(data, prims, threads, scene.notes);          // every mesh, used or not
     m.cameras = read_cameras(root);
     m.nodes = read_nodes(root, data, m.meshes.size(), m.cameras.size());
     const std::vector<uint32_t> roots = scene_roots(root, parents_of(m.nodes));
     check_not_empty(root);                                                // minItems 1
-    build(scene, m, walk(m.nodes, roots));                                // placed, welded
+    build(scene, m, walk(m.nodes, roots), threads);                       // placed, welded
     for (std::string& note : scene.notes) note = name + ": " + note;
     return scene;
 }
@@ -726,18 +776,18 @@ Scene guarded(const std::string& name, F&& f) {
 
 }  // namespace
 
-Scene load_gltf(const std::string& path) {
+Scene load_gltf(const std::string& path, int threads) {
     return guarded(path, [&] {
         const std::vector<uint8_t> bytes = read_file(path);  // the whole file
-        return load(bytes, path, std::filesystem::path(path).parent_path().string());
+        return load(bytes, path, std::filesystem::path(path).parent_path().string(), threads);
     });
 }
 
-Scene load_gltf_bytes(std::span<const uint8_t> bytes, const std::string& name, const std::string& dir) {
+Scene load_gltf_bytes(std::span<const uint8_t> bytes, const std::string& name, const std::string& dir, int threads) {
     return guarded(name, [&] {
         if (bytes.empty()) fail("", "empty file");
         if (bytes.size() > (uint64_t{1} << 32)) fail("", "file larger than 4 GiB");
-        return load(bytes, name, dir);
+        return load(bytes, name, dir, threads);
     });
 }
 

@@ -15,6 +15,6 @@ namespace lw {
 // messages ("<name>: <pointer>: <problem>") and its extension ".glb" asks
 // for a GLB; external buffer uris are resolved against the directory `dir`
 // ("" for the working directory). At most 4 GiB. Throws lw::Error.
-Scene load_gltf_bytes(std::span<const uint8_t> bytes, const std::string& name, const std::string& dir);
+Scene load_gltf_bytes(std::span<const uint8_t> bytes, const std::string& name, const std::string& dir, int threads = 0);
 
 }  // namespace lw

@@ -49,6 +49,23 @@ size_t parallel_chunks(size_t n, int threads, size_t chunk_size, Body&& body) {
     return chunks;
 }
 
+// body(i) for every i in [0, n), one at a time per worker (for a few big
+// tasks). When some throw, the lowest i's exception is rethrown after all
+// end: the one a loop in order would have stopped at.
+template <class Body>
+void parallel_each(size_t n, int threads, Body&& body) {
+    std::vector<std::exception_ptr> errors(n);
+    parallel_chunks(n, threads, 1, [&](int, size_t i, size_t, size_t) {
+        try {
+            body(i);
+        } catch (...) {
+            errors[i] = std::current_exception();
+        }
+    });
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+}
+
 // a(workers) and b(workers) at once, each with every worker (so the one
 // that ends last has them all), or with one worker a then b. Each is
 // deterministic for any worker count, so the pair is too; an exception from

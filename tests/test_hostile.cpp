@@ -163,6 +163,64 @@ TEST(Hostile, NanAndInfinityCoordinatesAreRefused) {
     EXPECT_EQ(refusal(doc), "h.gltf: /accessors/0: vertex 1 is not finite in world space (node /nodes/0)");
 }
 
+// Meshes are decoded and instances welded side by side (load.cpp): the
+// error is still the first a loop in order meets, for any thread count.
+TEST(Hostile, TheFirstBadMeshOrInstanceIsNamedWhateverTheThreads) {
+    auto refusal_with = [](const json& doc, int threads) -> std::string {
+        const std::string text = doc.dump();
+        try {
+            (void)lw::load_gltf_bytes(std::vector<uint8_t>(text.begin(), text.end()), "h.gltf", "", threads);
+        } catch (const lw::Error& e) {
+            return e.what();
+        }
+        return "";
+    };
+    // 80 instances of a triangle with a corner at FLT_MAX: those scaled by
+    // 1e300 are not finite in world space. 80 is more than a batch (64).
+    json doc = mesh_doc({0, 0, 0, 3.4e38f, 0, 0, 0, 1, 0}, {0, 1, 2});
+    doc["nodes"] = json::array();
+    doc["scenes"][0]["nodes"] = json::array();
+    for (int i = 0; i < 80; ++i) {
+        doc["nodes"].push_back({{"mesh", 0}, {"translation", {0, 0, i}}});
+        doc["scenes"][0]["nodes"].push_back(i);
+    }
+    for (int threads : {1, 2, 3, 8}) EXPECT_EQ(refusal_with(doc, threads), "") << threads;
+    doc["nodes"][70]["scale"] = {1e300, 1, 1};
+    for (int threads : {1, 2, 3, 8})
+        EXPECT_EQ(refusal_with(doc, threads), "h.gltf: /accessors/0: vertex 1 is not finite in world space (node /nodes/70)");
+    doc["nodes"][7]["scale"] = {1e300, 1, 1};
+    doc["nodes"][9]["scale"] = {1e300, 1, 1};
+    for (int threads : {1, 2, 3, 8})
+        EXPECT_EQ(refusal_with(doc, threads), "h.gltf: /accessors/0: vertex 1 is not finite in world space (node /nodes/7)");
+
+    // Five meshes, each its own POSITION accessor; the bad ones are NaN.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    json meshes = mesh_doc({0, 0, 0, 1, 0, 0, 0, 1, 0, nan, 0, 0}, {0, 1, 2});
+    meshes["accessors"][0]["count"] = 3;  // the good corners
+    meshes["accessors"].push_back({{"bufferView", 0}, {"byteOffset", 12}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
+    meshes["meshes"] = json::array();
+    meshes["nodes"] = json::array();
+    for (int i = 0; i < 5; ++i) {
+        meshes["meshes"].push_back({{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}});
+        meshes["nodes"].push_back({{"mesh", i}});
+    }
+    meshes["scenes"][0]["nodes"] = {0, 1, 2, 3, 4};
+    for (int threads : {1, 2, 8}) EXPECT_EQ(refusal_with(meshes, threads), "") << threads;
+    meshes["meshes"][4]["primitives"][0]["attributes"]["POSITION"] = 2;
+    for (int threads : {1, 2, 8}) EXPECT_EQ(refusal_with(meshes, threads), "h.gltf: /accessors/2: element 2 is not finite");
+    meshes["meshes"][1]["primitives"][0]["attributes"]["POSITION"] = 2;
+    meshes["meshes"][3]["primitives"][0]["mode"] = 0;  // POINTS: a remark, before or after the bad mesh
+    for (int threads : {1, 2, 8}) EXPECT_EQ(refusal_with(meshes, threads), "h.gltf: /accessors/2: element 2 is not finite");
+    meshes["meshes"][1]["primitives"][0]["attributes"]["POSITION"] = 0;
+    meshes["meshes"][4]["primitives"][0]["attributes"]["POSITION"] = 0;
+    for (int threads : {1, 2, 8}) {
+        const std::string text = meshes.dump();
+        const lw::Scene s = lw::load_gltf_bytes(std::vector<uint8_t>(text.begin(), text.end()), "h.gltf", "", threads);
+        EXPECT_EQ(s.triangles.size(), 4u);
+        EXPECT_EQ(s.notes, std::vector<std::string>{"h.gltf: /meshes/3/primitives/0: POINTS primitive ignored"});
+    }
+}
+
 TEST(Hostile, HugeCoordinatesDrawOrAreRefused) {
     // 1e10: the unit triangle's outline, 1e10 times as big, seen
     // orthographically at 100 px a 1e10: legs of 100 px, hypotenuse 141.42.

@@ -207,6 +207,29 @@ TEST(LoadCorpus, EngineCounts) {
     }
 }
 
+// Meshes decoded and instances welded side by side give the same scene.
+TEST(LoadCorpus, EngineIsTheSameForEveryThreadCount) {
+    REQUIRE_CORPUS();
+    const std::string path = kCorpus + "models/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+    const lw::Scene one = lw::load_gltf(path, 1);
+    for (int threads : {2, 3, 8}) {
+        const lw::Scene s = lw::load_gltf(path, threads);
+        EXPECT_EQ(s.positions, one.positions) << threads;
+        ASSERT_EQ(s.triangles.size(), one.triangles.size());
+        for (size_t t = 0; t < s.triangles.size(); ++t) {
+            ASSERT_EQ(s.triangles[t].instance, one.triangles[t].instance);
+            for (int k = 0; k < 3; ++k) ASSERT_EQ(s.triangles[t].v[k], one.triangles[t].v[k]);
+        }
+        ASSERT_EQ(s.instances.size(), one.instances.size());
+        for (size_t i = 0; i < s.instances.size(); ++i) {
+            EXPECT_EQ(s.instances[i].node, one.instances[i].node);
+            EXPECT_EQ(s.instances[i].first_vertex, one.instances[i].first_vertex);
+            EXPECT_EQ(s.instances[i].triangle_count, one.instances[i].triangle_count);
+        }
+        EXPECT_EQ(s.notes, one.notes);
+    }
+}
+
 TEST(LoadCorpus, Cameras) {
     REQUIRE_CORPUS();
     const lw::Scene s = lw::load_gltf(kCorpus + "models/cameras/Cameras.gltf");

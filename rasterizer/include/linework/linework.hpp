@@ -104,7 +104,9 @@ struct Scene {
 
 // Reads a .gltf (external buffers, data: URIs) or .glb and returns its
 // default scene (else scene 0, else every root node). Throws lw::Error.
-Scene load_gltf(const std::string& path);
+// `threads`: workers decoding meshes and placing instances (0: all cores);
+// the scene, its notes and any error are the same for every count.
+Scene load_gltf(const std::string& path, int threads = 0);
 
 // Axis-aligned world bounding box of every triangle and line vertex.
 // Empty scene: lo > hi (lo = +inf, hi = -inf).
