@@ -168,7 +168,7 @@ template <class Then>
 EdgeSet edges_beside_intersections(const Scene& scene, const Camera& cam, double diagonal, const RenderOptions& opt,
                                    RenderStats& st, Then&& then) {
     EdgeSet edges;
-    std::vector<IntersectionSeg> segs;
+    IntersectionPieces pieces;
     side_by_side(opt.threads, [&](int workers) {
         timed(st.seconds_edges, [&] {
             edges = build_edges(scene, cam, opt.crease_deg, opt.all_edges, workers);                              // edges
@@ -179,11 +179,11 @@ EdgeSet edges_beside_intersections(const Scene& scene, const Camera& cam, double
     }, [&](int workers) {
         if (opt.intersections)
             timed(st.seconds_intersections, [&] {
-                segs = find_intersection_segments(scene, diagonal, opt.intersection_min_angle_deg,
+                pieces = find_intersection_pieces(scene, diagonal, opt.intersection_min_angle_deg,
                                                   opt.intersections_within_surface, workers);                      // where parts cross
             });
     });
-    st.intersection_segments = append_intersection_edges(scene, segs, edges);
+    st.intersection_segments = append_intersection_edges(scene, pieces, edges);
     return edges;
 }
 

@@ -55,11 +55,17 @@ EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bo
 // 1e-5 of `diagonal` (conv. 5) is no crossing. Returns the pieces appended.
 size_t append_intersection_edges(const Scene& scene, double diagonal, double min_angle_deg, bool within_surface,
                                  int threads, EdgeSet& edges);
-// The same in two steps: the pieces alone (they need only the scene, so
-// they can be found while the other edges are built), then appended.
-std::vector<IntersectionSeg> find_intersection_segments(const Scene& scene, double diagonal, double min_angle_deg,
-                                                        bool within_surface, int threads);
-size_t append_intersection_edges(const Scene& scene, const std::vector<IntersectionSeg>& segs, EdgeSet& edges);
+// The same in two steps: the pieces alone, with their ends numbered (they
+// need only the scene, so they are found while the other edges are built),
+// then appended.
+struct IntersectionPieces {
+    std::vector<IntersectionSeg> segs;
+    std::vector<dvec3> ends;        // every distinct end once, in lexicographic order
+    std::vector<uint32_t> end_ids;  // segs[i].A is ends[end_ids[2i]], segs[i].B is ends[end_ids[2i + 1]]
+};
+IntersectionPieces find_intersection_pieces(const Scene& scene, double diagonal, double min_angle_deg,
+                                            bool within_surface, int threads);
+size_t append_intersection_edges(const Scene& scene, const IntersectionPieces& pieces, EdgeSet& edges);
 
 // Stage 3 as render() runs it: build_edges, then settle_in_face_edges
 // (opt.settle_in_face), then append_intersection_edges (opt.intersections).
