@@ -21,6 +21,21 @@ inline uint32_t float_order(float x) {
     return (b & 0x80000000u) ? ~b : (b | 0x80000000u);
 }
 
+// Sorts keys (high word: what to sort by, low word: their index, ascending
+// as given) into ascending order, as std::sort would: a stable radix sort
+// of the high words, three passes of 11 bits (the low words then stay in
+// order among equal high words).
+inline void sort_indexed_keys(std::vector<uint64_t>& keys) {
+    std::vector<uint64_t> other(keys.size());
+    for (int shift = 32; shift < 64; shift += 11) {
+        std::vector<uint32_t> count(2048 + 1, 0);
+        for (uint64_t k : keys) ++count[((k >> shift) & 2047) + 1];
+        for (size_t b = 1; b <= 2048; ++b) count[b] += count[b - 1];
+        for (uint64_t k : keys) other[count[(k >> shift) & 2047]++] = k;
+        keys.swap(other);
+    }
+}
+
 // The two-pass fill's middle step: per-range counts (count[w][c], items of
 // range w in cell c) become write offsets, count[w][c] where range w starts
 // writing in cell c (the ranges in order, so the lists come out as one pass

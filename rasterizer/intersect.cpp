@@ -251,7 +251,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
     // in rank order) comes out sorted for a sweep along x.
     std::vector<uint64_t> keys(N);
     for (uint32_t i = 0; i < N; ++i) keys[i] = sort_key(boxes[i].lo[0], i);
-    std::sort(keys.begin(), keys.end());
+    sort_indexed_keys(keys);
     std::vector<uint32_t> by_x(N);
     std::vector<Box> ranked(N);
     for (size_t r = 0; r < N; ++r) ranked[r] = boxes[by_x[r] = uint32_t(keys[r])];

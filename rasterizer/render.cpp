@@ -218,7 +218,7 @@ Drawing render(const Scene& scene, const Camera& cam, const RenderOptions& opt) 
     }
     Outlines outlines;
     double seconds_outlines = 0;
-    timed(seconds_outlines, [&] { outlines = index_outlines(std::move(outline_segs), cam, opt.brute); });  // what cuts edges
+    timed(seconds_outlines, [&] { outlines = index_outlines(std::move(outline_segs), cam, opt.brute, opt.threads); });  // what cuts edges
     d.stats.seconds_index += seconds_outlines;
     timed(d.stats.seconds_split_visibility, [&] { split_and_test(scene, cam, edges, drawn, outlines, occ, opt, d); });  // split, visibility, merge
     if (opt.drop_duplicates && opt.stage >= 4) d.stats.duplicate_lines = drop_duplicate_strokes(d.lines);            // no stroke twice

@@ -166,11 +166,14 @@ void touch_band_splits(const Camera& cam, const ClippedEdge& e, const OccItem& i
 
 }  // namespace
 
-Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool brute) {
+Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool brute, int threads) {
     Outlines o;
     o.segs = std::move(segs);
     o.brute = brute;
     double length = 0;
+    o.p.reserve(o.segs.size());
+    o.q.reserve(o.segs.size());
+    o.box.reserve(o.segs.size());
     for (const ClippedEdge& s : o.segs) {
         o.p.push_back(s.pa + s.tau0 * (s.pb - s.pa));
         o.q.push_back(s.pa + s.tau1 * (s.pb - s.pa));
@@ -182,7 +185,7 @@ Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool b
     // drawn edge then meets few outlines that only share its cells.
     const double mean = o.segs.empty() ? 64.0 : length / double(o.segs.size());
     o.grid = ImageGrid(cam.width, cam.height, std::clamp(mean * 0.5, 3.0, 64.0));
-    o.cells.build(o.grid.cells(), o.segs.size(), [&](size_t i, auto emit) { o.grid.for_segment(o.p[i], o.q[i], emit); });
+    o.cells.build(o.grid.cells(), o.segs.size(), [&](size_t i, auto emit) { o.grid.for_segment(o.p[i], o.q[i], emit); }, threads);
     return o;
 }
 

@@ -315,7 +315,7 @@ struct Outlines {
     ImageGrid grid;
     CellLists cells;
 };
-Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool brute);
+Outlines index_outlines(std::vector<ClippedEdge> segs, const Camera& cam, bool brute, int threads = 1);
 
 // Scratch memory of one worker, reused edge after edge.
 struct SplitScratch {

@@ -114,7 +114,7 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
             for (size_t t = lo; t < hi; ++t)
                 if (roles[t] == kItem) keys[ni] = (uint64_t(float_order(s_lo_of(scene.triangles[t]))) << 32) | ni, ++ni;
         });
-        std::sort(keys.begin(), keys.end());
+        sort_indexed_keys(keys);
         rank.resize(keys.size());
         for (uint32_t r = 0; r < keys.size(); ++r) rank[uint32_t(keys[r])] = r;
         occ.depth_ranked = true;
@@ -154,10 +154,12 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
         }
     });
     if (many_queries) occ.boxes.resize(occ.item_count());
-    for (uint32_t i = 0; i < occ.boxes.size(); ++i) {
-        const OccItem& it = occ.item(i);
-        occ.boxes[i] = {it.s_lo, it.s_hi, it.x_lo, it.y_lo, it.x_hi, it.y_hi};
-    }
+    parallel_chunks(occ.boxes.size(), threads, kChunk, [&](int, size_t, size_t lo, size_t hi) {
+        for (size_t i = lo; i < hi; ++i) {
+            const OccItem& it = occ.item(uint32_t(i));
+            occ.boxes[i] = {it.s_lo, it.s_hi, it.x_lo, it.y_lo, it.x_hi, it.y_hi};
+        }
+    });
     if (brute) return occ;
     // Image cells for the rays (and pierce tests), world cells for pierce tests.
     occ.grid = ImageGrid(cam.width, cam.height, cell_size_for(cam, occ.items.size()));

@@ -1,7 +1,9 @@
 // Intersection lines (issue 6) on scenes whose answer is known in closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <random>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -9,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "grid.hpp"
 #include "intersect.hpp"
 #include "scenes.hpp"
 
@@ -65,6 +68,32 @@ bool has_endpoint(const std::vector<lw::IntersectionSeg>& segs, dvec3 P, double 
     for (const auto& g : segs)
         if (glm::length(g.A - P) < eps || glm::length(g.B - P) < eps) return true;
     return false;
+}
+
+// The radix sort both the intersection sweep and the occluders' depth
+// ranking use: what std::sort gives, for floats of either sign, ties,
+// zeros of both signs and infinities.
+TEST(Intersect, IndexedKeysSortAsStdSortDoes) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1e3f, 1e3f);
+    const float special[] = {0.0f, -0.0f, 1.0f, -1.0f, INFINITY, -INFINITY, 1e-40f, -1e-40f};
+    for (size_t n : {0u, 1u, 2u, 17u, 5000u, 70000u}) {
+        std::vector<uint64_t> keys(n);
+        for (uint32_t i = 0; i < n; ++i) {
+            const float x = i % 5 == 0 ? special[rng() % 8] : i % 3 == 0 ? float(int(u(rng)) / 100) : u(rng);
+            keys[i] = (uint64_t(lw::float_order(x)) << 32) | i;
+        }
+        std::vector<uint64_t> expected = keys;
+        std::sort(expected.begin(), expected.end());
+        lw::sort_indexed_keys(keys);
+        EXPECT_EQ(keys, expected) << n;
+    }
+    // float_order keeps the floats' order.
+    EXPECT_LT(lw::float_order(-INFINITY), lw::float_order(-1.0f));
+    EXPECT_LT(lw::float_order(-1.0f), lw::float_order(-0.0f));
+    EXPECT_LE(lw::float_order(-0.0f), lw::float_order(0.0f));
+    EXPECT_LT(lw::float_order(0.0f), lw::float_order(1e-40f));
+    EXPECT_LT(lw::float_order(1.0f), lw::float_order(INFINITY));
 }
 
 TEST(Intersect, TiltedPairHandComputed) {
