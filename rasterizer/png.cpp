@@ -328,14 +328,58 @@ void put_chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data,
     be32(uint32_t(crc32(0L, out.data() + at, uInt(n + 4))));
 }
 
-// RGBA8 to PNG: every row filtered with "Up" (the first with "None"), then
-// deflated at zlib's level 3 in pieces of 64 rows side by side: each piece
-// a raw deflate stream of its own (closed by a sync flush, the last one
-// final), the pieces in order one zlib stream with the whole's Adler-32.
-// The pieces depend on the height alone: the same bytes for the same pixels
-// on any number of workers.
+// The PNG colour type that holds every pixel of an RGBA8 image exactly,
+// with the fewest bytes a pixel: grey (R = G = B everywhere) or not, with
+// alpha (some pixel not opaque) or without. A line drawing on a white
+// background is grey: a quarter of the bytes to filter and deflate.
+struct Layout {
+    uint8_t color_type;  // 0 grey, 4 grey + alpha, 2 RGB, 6 RGBA
+    int channels;        // bytes a pixel
+};
+Layout smallest_layout(const std::vector<uint8_t>& rgba, int threads) {
+    constexpr size_t kPixels = size_t(1) << 16;
+    const size_t n = rgba.size() / 4, chunks = (n + kPixels - 1) / kPixels;
+    std::vector<uint8_t> colour(chunks, 0), translucent(chunks, 0);
+    parallel_chunks(n, threads, kPixels, [&](int, size_t k, size_t lo, size_t hi) {
+        unsigned c = 0, a = 255;  // (a loop without branches, which vectorizes)
+        for (size_t i = lo; i < hi; ++i) {
+            const uint8_t* p = rgba.data() + 4 * i;
+            c |= unsigned(p[0] ^ p[1]) | unsigned(p[1] ^ p[2]);
+            a &= p[3];
+        }
+        colour[k] = c != 0;
+        translucent[k] = a != 255;
+    });
+    const bool grey = std::find(colour.begin(), colour.end(), 1) == colour.end();
+    const bool opaque = std::find(translucent.begin(), translucent.end(), 1) == translucent.end();
+    if (grey) return opaque ? Layout{0, 1} : Layout{4, 2};
+    return opaque ? Layout{2, 3} : Layout{6, 4};
+}
+
+// One row in the layout, filtered with "Up" (src - up; up null: "None"):
+// the channels kept of each RGBA pixel, in order.
+template <int C>
+void filter_row(uint8_t* __restrict out, const uint8_t* __restrict src, const uint8_t* __restrict up, size_t w) {
+    constexpr int keep[4][4] = {{0}, {0, 3}, {0, 1, 2}, {0, 1, 2, 3}};  // grey: R; grey + alpha: R, A
+    if (!up) {
+        for (size_t x = 0; x < w; ++x)
+            for (int c = 0; c < C; ++c) out[C * x + size_t(c)] = src[4 * x + size_t(keep[C - 1][c])];
+        return;
+    }
+    for (size_t x = 0; x < w; ++x)
+        for (int c = 0; c < C; ++c)
+            out[C * x + size_t(c)] = uint8_t(src[4 * x + size_t(keep[C - 1][c])] - up[4 * x + size_t(keep[C - 1][c])]);
+}
+
+// RGBA8 to PNG in the smallest exact layout: every row filtered with "Up"
+// (the first with "None"), then deflated at zlib's level 3 in pieces of 64
+// rows side by side: each piece a raw deflate stream of its own (closed by
+// a sync flush, the last one final), the pieces in order one zlib stream
+// with the whole's Adler-32. The pieces depend on the height alone: the
+// same bytes for the same pixels on any number of workers.
 std::vector<uint8_t> encode_rgba(const std::vector<uint8_t>& rgba, int w, int h, int threads) {
-    const size_t stride = size_t(w) * 4, row_bytes = stride + 1;
+    const Layout layout = smallest_layout(rgba, threads);
+    const size_t stride = size_t(w) * 4, row_bytes = size_t(w) * size_t(layout.channels) + 1;
     constexpr size_t kRows = 64;
     const size_t pieces = (size_t(h) + kRows - 1) / kRows;
     std::vector<std::vector<uint8_t>> z(pieces);
@@ -343,18 +387,16 @@ std::vector<uint8_t> encode_rgba(const std::vector<uint8_t>& rgba, int w, int h,
     parallel_chunks(size_t(h), threads, kRows, [&](int, size_t k, size_t y0, size_t y1) {
         std::vector<uint8_t> raw((y1 - y0) * row_bytes);
         for (size_t y = y0; y < y1; ++y) {
-            uint8_t* __restrict row = raw.data() + (y - y0) * row_bytes;
-            const uint8_t* __restrict src = rgba.data() + y * stride;
+            uint8_t* row = raw.data() + (y - y0) * row_bytes;
+            const uint8_t* src = rgba.data() + y * stride;
+            const uint8_t* up = y == 0 ? nullptr : src - stride;
             row[0] = y == 0 ? 0 : 2;
-            if (y == 0) {
-                std::memcpy(row + 1, src, stride);
-                continue;
+            switch (layout.channels) {
+                case 1: filter_row<1>(row + 1, src, up, size_t(w)); break;
+                case 2: filter_row<2>(row + 1, src, up, size_t(w)); break;
+                case 3: filter_row<3>(row + 1, src, up, size_t(w)); break;
+                default: filter_row<4>(row + 1, src, up, size_t(w)); break;
             }
-            // (A loop the compiler vectorizes: no aliasing, no branch, and a
-            // local bound, which a byte store could not change.)
-            const uint8_t* __restrict up = src - stride;
-            const size_t n = stride;
-            for (size_t x = 0; x < n; ++x) row[1 + x] = uint8_t(src[x] - up[x]);
         }
         length[k] = uLong(raw.size());
         adler[k] = adler32(adler32(0L, Z_NULL, 0), raw.data(), uInt(raw.size()));
@@ -382,7 +424,7 @@ std::vector<uint8_t> encode_rgba(const std::vector<uint8_t>& rgba, int w, int h,
     std::vector<uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     const uint8_t ihdr[13] = {uint8_t(w >> 24), uint8_t(w >> 16), uint8_t(w >> 8), uint8_t(w),
                               uint8_t(h >> 24), uint8_t(h >> 16), uint8_t(h >> 8), uint8_t(h),
-                              8, 6, 0, 0, 0};  // 8 bits, RGBA, deflate, adaptive filters, no interlace
+                              8, layout.color_type, 0, 0, 0};  // 8 bits, the layout, deflate, adaptive filters, no interlace
     put_chunk(out, "IHDR", ihdr, sizeof ihdr);
     put_chunk(out, "IDAT", idat.data(), idat.size());
     put_chunk(out, "IEND", nullptr, 0);

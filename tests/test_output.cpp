@@ -50,11 +50,13 @@ struct Image {
     int a(int x, int y) const { return at(x, y)[3]; }
 };
 
-// Decodes PNG bytes with the library's decoder (stb_image), insisting on
-// 8-bit RGBA (IHDR bit depth 8, colour type 6).
+// Decodes PNG bytes with the library's decoder (stb_image) to RGBA,
+// insisting on 8 bits (IHDR bit depth 8; colour type grey, grey + alpha,
+// RGB or RGBA, whichever the encoder found smallest).
 Image decode(const std::vector<uint8_t>& png) {
     Image img;
-    EXPECT_TRUE(png.size() > 25 && png[24] == 8 && png[25] == 6) << "not an 8-bit RGBA PNG";
+    EXPECT_TRUE(png.size() > 25 && png[24] == 8 && (png[25] == 0 || png[25] == 2 || png[25] == 4 || png[25] == 6))
+        << "not an 8-bit grey, RGB or RGBA PNG";
     try {
         lw::Image d = lw::decode_png(png);
         img.w = d.width;
@@ -434,6 +436,42 @@ TEST(Png, Deterministic) {
     EXPECT_EQ(a[1], 'P');
     EXPECT_EQ(a[2], 'N');
     EXPECT_EQ(a[3], 'G');
+}
+
+// The encoder writes the fewest bytes a pixel that hold the image exactly,
+// and decoding gives back every RGBA byte.
+TEST(Png, SmallestExactColourType) {
+    struct Case {
+        const char* what;
+        uint8_t pixel[4];  // (0, 0)'s colour; the rest white, opaque
+        uint8_t color_type;
+    };
+    const Case cases[] = {{"grey, opaque", {90, 90, 90, 255}, 0},
+                          {"grey, one translucent pixel", {90, 90, 90, 254}, 4},
+                          {"one pixel not grey (G off by 1)", {90, 91, 90, 255}, 2},
+                          {"colour and alpha", {90, 90, 91, 17}, 6}};
+    for (const Case& c : cases) {
+        lw::Image img;
+        img.width = 37;  // (odd sizes: no row or piece is a whole number of anything)
+        img.height = 70;
+        img.rgba.assign(size_t(img.width) * img.height * 4, 255);
+        std::copy(c.pixel, c.pixel + 4, img.rgba.begin());
+        for (size_t i = 4; i < img.rgba.size(); i += 4 * 7) img.rgba[i] = img.rgba[i + 1] = img.rgba[i + 2] = uint8_t(i % 256);
+        const std::vector<uint8_t> png = lw::encode_png(img, 3);
+        ASSERT_GT(png.size(), 26u);
+        EXPECT_EQ(png[24], 8) << c.what;
+        EXPECT_EQ(png[25], c.color_type) << c.what;
+        EXPECT_EQ(lw::decode_png(png).rgba, img.rgba) << c.what;
+        EXPECT_EQ(lw::encode_png(img, 1), png) << c.what;  // the same bytes for any thread count
+    }
+    // A black drawing on white is grey, and a quarter of RGBA's bytes
+    // before compression; without a background it keeps its alpha.
+    lw::Drawing d = make_drawing(64, 48);
+    add_line(d, {{3.3, 4.4}, {60.1, 40.7}, {10, 47}});
+    EXPECT_EQ(lw::png_image(d, lw::Style{})[25], 0);
+    lw::Style clear;
+    clear.background.reset();
+    EXPECT_EQ(lw::png_image(d, clear)[25], 4);
 }
 
 TEST(Png, InvalidSize) {

@@ -377,7 +377,10 @@ Style parse_style(const std::string& json_text, const std::string& name, const S
 // (edge id, then along the edge). Numbers: fixed notation, at most 3
 // decimals, trailing zeros and "-0" dropped, locale-independent.
 std::string svg_document(const Drawing& d, const Style& s);
-// PNG bytes (RGBA, 8 bit, straight alpha) of the same picture: area coverage
+// PNG bytes (8 bit, straight alpha) of the same picture, in the smallest
+// colour type that holds every pixel exactly (grey when R = G = B
+// everywhere, alpha only when some pixel is not opaque; a black drawing on
+// white is 8-bit grey), decoding to the same RGBA either way: area coverage
 // by 4x4 supersampling (16 samples a pixel, at ((i+0.5)/4, (j+0.5)/4)),
 // round caps and joins, the dash pattern running on along each polyline.
 std::vector<uint8_t> png_image(const Drawing& d, const Style& s);
@@ -482,8 +485,8 @@ std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vect
 Image decode_png(const std::vector<uint8_t>& bytes, const std::string& name = "PNG");
 // Reads and decodes a PNG file.
 Image read_png(const std::string& path);
-// Encodes an image as PNG bytes, the encoder png_image() uses (`threads`
-// as there).
+// Encodes an image as PNG bytes, the encoder png_image() uses (the
+// smallest exact colour type; `threads` as there).
 std::vector<uint8_t> encode_png(const Image& img, int threads = 1);
 
 // PNG against PNG, after pixelmatch (mapbox): the distance of two pixels is
