@@ -1,6 +1,7 @@
-// A fork-join loop over [0, n) in contiguous chunks, one std::thread per
-// worker. Each chunk's results go to its own slot, so callers that
-// concatenate slots in order get the same output for every thread count.
+// A fork-join loop over [0, n) in contiguous chunks: the calling thread is
+// worker 0, each other worker a std::thread of its own. Each chunk's
+// results go to its own slot, so callers that concatenate slots in order
+// get the same output for every thread count.
 #pragma once
 
 #include <algorithm>
@@ -32,17 +33,18 @@ size_t parallel_chunks(size_t n, int threads, size_t chunk_size, Body&& body) {
     }
     std::atomic<size_t> next{0};
     std::vector<std::exception_ptr> errors(static_cast<size_t>(workers));
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w)
-        pool.emplace_back([&, w] {
-            try {
-                for (size_t c; (c = next.fetch_add(1)) < chunks;)
-                    body(w, c, c * chunk_size, std::min(n, (c + 1) * chunk_size));
-            } catch (...) {
-                errors[size_t(w)] = std::current_exception();
-                next = chunks;
-            }
-        });
+    auto work = [&](int w) {
+        try {
+            for (size_t c; (c = next.fetch_add(1)) < chunks;)
+                body(w, c, c * chunk_size, std::min(n, (c + 1) * chunk_size));
+        } catch (...) {
+            errors[size_t(w)] = std::current_exception();
+            next = chunks;
+        }
+    };
+    std::vector<std::thread> pool;  // workers 1.., and this thread is worker 0
+    for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    work(0);
     for (std::thread& t : pool) t.join();
     for (const std::exception_ptr& e : errors)
         if (e) std::rethrow_exception(e);
