@@ -24,7 +24,9 @@ find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 # package files.
 find_package(draco REQUIRED)
 find_package(meshoptimizer REQUIRED)
-# Cairo writes the PDF sheets (vector lines): Debian's libcairo2-dev, by pkg-config.
+# Cairo writes the PDF sheets (vector lines): Debian's libcairo2-dev, by pkg-config;
+# its header only: sheet_pdf.cpp opens libcairo.so.2 when a PDF is made (its
+# libraries cost every run 3 ms of loading otherwise).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -33,9 +35,9 @@ file(GLOB LW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/*.
 add_library(rasterizer STATIC ${LW_SOURCES})
 target_include_directories(rasterizer
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer ${STB_INCLUDE_DIR})
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer ${STB_INCLUDE_DIR} ${CAIRO_INCLUDE_DIRS})
 target_link_libraries(rasterizer PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB
-  draco::draco meshoptimizer::meshoptimizer PkgConfig::CAIRO)
+  draco::draco meshoptimizer::meshoptimizer ${CMAKE_DL_LIBS})
 target_compile_options(rasterizer PRIVATE -Wall -Wextra)
 
 # --- the command --------------------------------------------------------
