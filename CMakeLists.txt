@@ -21,7 +21,8 @@ find_package(ZLIB REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 # The glTF compression extensions: KHR_draco_mesh_compression (libdraco-dev)
 # and EXT_meshopt_compression (libmeshoptimizer-dev), both by their CMake
-# package files.
+# package files. Draco linked statically (its static target, in the same
+# package): its shared library cost every run 1 ms of start-up.
 find_package(draco REQUIRED)
 find_package(meshoptimizer REQUIRED)
 # Cairo writes the PDF sheets (vector lines): Debian's libcairo2-dev, by pkg-config;
@@ -37,7 +38,7 @@ target_include_directories(rasterizer
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/rasterizer/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer ${STB_INCLUDE_DIR} ${CAIRO_INCLUDE_DIRS})
 target_link_libraries(rasterizer PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB
-  draco::draco meshoptimizer::meshoptimizer ${CMAKE_DL_LIBS})
+  draco::draco_static meshoptimizer::meshoptimizer ${CMAKE_DL_LIBS})
 target_compile_options(rasterizer PRIVATE -Wall -Wextra)
 
 # --- the command --------------------------------------------------------
@@ -53,7 +54,7 @@ if(LINEWORK_TESTS)
   enable_testing()
   add_subdirectory(tests)
   # The loader's tests write compressed files with the two encoders.
-  target_link_libraries(linework_tests PRIVATE draco::draco meshoptimizer::meshoptimizer)
+  target_link_libraries(linework_tests PRIVATE draco::draco_static meshoptimizer::meshoptimizer)
 endif()
 
 # --- benchmarks -------------------------------------------------------------
