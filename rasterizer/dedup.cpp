@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
+#include <bit>
 
 #include <glm/geometric.hpp>
 
@@ -44,6 +44,41 @@ bool first_priority(const Polyline& p, const Polyline& q) {
 
 uint64_t key(int64_t t, int64_t r) { return (uint64_t(t) << 32) ^ uint64_t(uint32_t(r)); }
 
+// (angle bin, offset bin) -> the kept pieces in it, in the order kept: an
+// open-addressing table of bins, each a list threaded through `next` (no
+// allocation a bin or a piece).
+struct Bins {
+    static constexpr uint32_t kNone = 0xffffffffu;
+    struct Slot {
+        uint64_t key = 0;
+        uint32_t first = kNone, last = kNone;  // first == kNone: empty
+    };
+    std::vector<Slot> slots;
+    std::vector<uint32_t> next;  // per kept piece: the next in its bin
+    size_t used = 0;             // bins
+    explicit Bins(size_t pieces) : slots(std::bit_ceil(std::max<size_t>(2 * pieces, 16))) {}
+    size_t find_slot(uint64_t k) const {
+        const size_t mask = slots.size() - 1;
+        size_t i = size_t((k * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+        while (slots[i].first != kNone && slots[i].key != k) i = (i + 1) & mask;
+        return i;
+    }
+    uint32_t first(uint64_t k) const { return slots[find_slot(k)].first; }
+    void add(uint64_t k, uint32_t piece) {  // pieces are added as 0, 1, 2, ...
+        next.push_back(kNone);
+        if (2 * (used + 1) > slots.size()) grow();  // at most half full
+        Slot& s = slots[find_slot(k)];
+        if (s.first == kNone) s = {k, piece, piece}, ++used;
+        else next[s.last] = piece, s.last = piece;
+    }
+    void grow() {
+        std::vector<Slot> old(slots.size() * 2);
+        old.swap(slots);
+        for (const Slot& s : old)
+            if (s.first != kNone) slots[find_slot(s.key)] = s;
+    }
+};
+
 }  // namespace
 
 size_t drop_duplicate_strokes(std::vector<Polyline>& lines) {
@@ -52,7 +87,9 @@ size_t drop_duplicate_strokes(std::vector<Polyline>& lines) {
     std::iota(order.begin(), order.end(), size_t(0));
     std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) { return first_priority(lines[i], lines[j]); });
     std::vector<Piece> kept;
-    std::unordered_map<uint64_t, std::vector<uint32_t>> bins;  // (angle bin, offset bin) -> kept pieces
+    size_t pieces = 0;  // about as many are kept as there are segments
+    for (const Polyline& line : lines) pieces += line.points.size();
+    Bins bins(pieces);
     std::vector<std::vector<std::pair<double, double>>> keep_of(lines.size());  // per line: its kept parameter runs
     size_t dropped = 0;
     std::vector<std::pair<double, double>> cover;
@@ -77,9 +114,7 @@ size_t drop_duplicate_strokes(std::vector<Polyline>& lines) {
                         t = (t + n_theta) % n_theta;
                         r = int64_t(std::floor(-P.rho / kOffsetBin)) + dr;
                     }
-                    auto it = bins.find(key(t, r));
-                    if (it == bins.end()) continue;
-                    for (uint32_t q : it->second) {
+                    for (uint32_t q = bins.first(key(t, r)); q != Bins::kNone; q = bins.next[q]) {
                         const Piece& Q = kept[q];
                         // Both of Q's ends on P's line, within the tolerance.
                         const dvec2 n{-P.u.y, P.u.x};
@@ -100,8 +135,8 @@ size_t drop_duplicate_strokes(std::vector<Polyline>& lines) {
                 const dvec2 d = (b - a) / len;
                 const Piece K = make_piece(a + t0 * d, a + t1 * d, li);
                 kept.push_back(K);
-                bins[key(int64_t(std::floor(K.theta / kAngleBin)), int64_t(std::floor(K.rho / kOffsetBin)))].push_back(
-                    uint32_t(kept.size() - 1));
+                bins.add(key(int64_t(std::floor(K.theta / kAngleBin)), int64_t(std::floor(K.rho / kOffsetBin))),
+                         uint32_t(kept.size() - 1));
             };
             for (const auto& [c0, c1] : cover) {
                 if (c0 > at) keep(at, c0);
@@ -126,7 +161,7 @@ size_t drop_duplicate_strokes(std::vector<Polyline>& lines) {
         double total = 0.0;
         for (size_t k = 0; k + 1 < line.points.size(); ++k) total += glm::length(line.points[k + 1] - line.points[k]);
         if (joined.size() == 1 && joined[0].first <= 1e-12 && joined[0].second >= total - 1e-12) {
-            out.push_back(line);  // untouched
+            out.push_back(std::move(lines[li]));  // untouched
             continue;
         }
         ++dropped;
