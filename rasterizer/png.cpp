@@ -31,10 +31,15 @@ namespace {
 
 constexpr int kSub = 4;  // samples per pixel along each axis
 
-// One layer's sample masks: bit (4*j + i) of a pixel is sample (i, j).
+// One layer's sample masks for the pixel rows [y0, y1) of a w x h image
+// (a band: bands are drawn side by side): bit (4*j + i) of a pixel is
+// sample (i, j). Drawing sets only samples in the band's rows; a sample's
+// value never depends on the band.
 struct MaskLayer {
     int w = 0, h = 0;
-    std::vector<uint16_t> bits;
+    int y0 = 0, y1 = 0;
+    std::vector<uint16_t> bits;  // (y1 - y0) rows of w
+    uint16_t* row(int y) { return bits.data() + static_cast<size_t>(y - y0) * static_cast<size_t>(w); }
 };
 
 // A closed interval of x, empty when lo > hi.
@@ -107,7 +112,7 @@ void body_span(const Body& b, double ax, double y, Span& s) {
 // Sets the bits of sample row `sy` (in sample units) for sample columns
 // c0..c1 (inclusive, already inside the image).
 void fill_run(MaskLayer& m, int sy, int c0, int c1) {
-    uint16_t* row = m.bits.data() + static_cast<size_t>(sy / kSub) * m.w;
+    uint16_t* row = m.row(sy / kSub);
     const int shift = (sy % kSub) * kSub;
     const int p0 = c0 / kSub, p1 = c1 / kSub;
     // Low bits from column c0%4, high bits up to column c1%4.
@@ -142,11 +147,11 @@ int floor_clamped(double v, int lo, int hi) {
 // Sets every sample within r of segment ab. a and b must be moderate
 // (clipped near the image) so that the arithmetic stays exact enough.
 void draw_capsule(MaskLayer& m, dvec2 a, dvec2 b, double r) {
-    const int max_col = m.w * kSub - 1, max_row = m.h * kSub - 1;
-    // Sample rows the capsule can reach: (sy + 0.5)/4 in [ymin, ymax].
+    const int max_col = m.w * kSub - 1, min_row = m.y0 * kSub, max_row = m.y1 * kSub - 1;
+    // Sample rows the capsule can reach in the band: (sy + 0.5)/4 in [ymin, ymax].
     const double ymin = std::min(a.y, b.y) - r, ymax = std::max(a.y, b.y) + r;
-    const int r0 = ceil_clamped(ymin * kSub - 0.5, 0, max_row);
-    const int r1 = floor_clamped(ymax * kSub - 0.5, 0, max_row);
+    const int r0 = ceil_clamped(ymin * kSub - 0.5, min_row, max_row);
+    const int r1 = floor_clamped(ymax * kSub - 0.5, min_row, max_row);
     if (r0 > r1) return;
     const Body body = make_body(a, b, r);
     const double r2 = r * r;
@@ -258,15 +263,17 @@ int sample_count(uint16_t bits) {
     return static_cast<int>((v + (v >> 8)) & 0x1Fu);
 }
 
-// Composites a colour with coverage mask/16 over straight-alpha RGBA8.
+// Composites a colour with coverage mask/16 over straight-alpha RGBA8 (the
+// mask's band of it).
 void composite(std::vector<uint8_t>& rgba, const MaskLayer& m, Color c) {
     const double cs[3] = {double(c.r), double(c.g), double(c.b)};
     // Source alpha per sample count: colour alpha times coverage.
     double alpha[kSub * kSub + 1];
     for (int n = 0; n <= kSub * kSub; ++n) alpha[n] = (c.a / 255.0) * (n / 16.0);
+    const size_t first = static_cast<size_t>(m.y0) * static_cast<size_t>(m.w);
     for (size_t p = 0; p < m.bits.size(); ++p) {
         if (!m.bits[p]) continue;
-        uint8_t* px = &rgba[p * 4];
+        uint8_t* px = &rgba[(first + p) * 4];
         const double as = alpha[sample_count(m.bits[p])];
         const double ad = px[3] / 255.0;
         const double ao = as + ad * (1.0 - as);
@@ -463,11 +470,15 @@ std::vector<uint8_t> png_image(const Drawing& d, const Style& s, const std::vect
             std::memcpy(rgba.data() + done, rgba.data(), std::min(done, rgba.size() - done));
     }
     if (s.shade) draw_shade(rgba, w, h, *s.shade);  // --shade: the faces over the background
-    // Hidden layer (dashed) underneath, then the visible layer.
-    MaskLayer m{w, h, std::vector<uint16_t>(static_cast<size_t>(w) * h)};
-    draw_layer(rgba, m, d, false, s);
-    draw_layer(rgba, m, d, true, s);
-    draw_overlays(rgba, m, overlays);
+    // Hidden layer (dashed) underneath, then the visible layer, then the
+    // overlays: in bands of rows side by side, each band all of them.
+    constexpr size_t kBand = 128;
+    parallel_chunks(size_t(h), threads, kBand, [&](int, size_t, size_t y0, size_t y1) {
+        MaskLayer m{w, h, int(y0), int(y1), std::vector<uint16_t>((y1 - y0) * size_t(w))};
+        draw_layer(rgba, m, d, false, s);
+        draw_layer(rgba, m, d, true, s);
+        draw_overlays(rgba, m, overlays);
+    });
     return encode_rgba(rgba, w, h, threads);
 }
 
