@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "commands.hpp"  // lwcli::setup_memory
 #include "linework/linework.hpp"
 #include "stages.hpp"
 
@@ -77,13 +78,6 @@ void BM_Intersections(benchmark::State& state) {
     }
 }
 
-void BM_Occluders(benchmark::State& state) {
-    NEED_INPUT(state);
-    const double diag = lw::scene_bounds(input().scene).diagonal();
-    for (auto _ : state)
-        benchmark::DoNotOptimize(lw::build_occluders(input().scene, input().cam, diag, false, int(state.range(0))));
-}
-
 // The stages before splitting, made once: edges, clipped edges, outline and occluder indexes.
 struct Prepared {
     lw::EdgeSet edges;
@@ -130,6 +124,16 @@ void BM_OutlineIndex(benchmark::State& state) {
     NEED_INPUT(state);
     std::vector<lw::ClippedEdge> segs = prepared().outlines.segs;
     for (auto _ : state) benchmark::DoNotOptimize(lw::index_outlines(segs, input().cam, false));
+}
+
+// The occluder index as a render builds it: depth-ranked, with its world
+// grid (the engine's drawn edges ask it), on 1 or 2 threads.
+void BM_Occluders(benchmark::State& state) {
+    NEED_INPUT(state);
+    const double diag = lw::scene_bounds(input().scene).diagonal();
+    const size_t drawn = prepared().drawn.size();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(lw::build_occluders(input().scene, input().cam, diag, false, int(state.range(0)), drawn));
 }
 
 // Stage 5 alone (crossings, pierces, touch-band cuts) on every drawn edge, one thread.
@@ -235,4 +239,12 @@ BENCHMARK(BM_Rays)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Svg)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Png)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+
+int main(int argc, char** argv) {
+    lwcli::setup_memory();  // as the linework command has it
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
