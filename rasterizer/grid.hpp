@@ -62,19 +62,20 @@ struct CellLists {
     std::vector<uint32_t> items;
 
     // cells_of(item, emit) calls emit(cell) for each cell the item touches.
-    // With several threads, each counts and fills a contiguous range of
-    // items at offsets fixed by the ranges before it: the same lists as
-    // one thread makes.
+    // The items are cut into contiguous ranges (ranges_per_worker a worker,
+    // more when items cost unevenly: depth-ranked ones, say), taken by the
+    // workers as they come free; each range counts and fills at offsets
+    // fixed by the ranges before it: the same lists as one thread makes.
     template <class CellsOf>
-    void build(size_t cell_count, size_t item_count, CellsOf&& cells_of, int threads = 1) {
-        const size_t workers = std::clamp<size_t>(item_count / 8192, 1, size_t(worker_count(threads)));
-        const size_t range = (item_count + workers - 1) / std::max<size_t>(workers, 1);
-        std::vector<std::vector<uint32_t>> count(workers, std::vector<uint32_t>(cell_count, 0));
-        parallel_chunks(item_count, int(workers), std::max<size_t>(range, 1), [&](int, size_t w, size_t lo, size_t hi) {
+    void build(size_t cell_count, size_t item_count, CellsOf&& cells_of, int threads = 1, int ranges_per_worker = 1) {
+        const size_t ranges = range_count(item_count, threads, ranges_per_worker);
+        const size_t range = std::max<size_t>((item_count + ranges - 1) / ranges, 1);
+        std::vector<std::vector<uint32_t>> count(ranges, std::vector<uint32_t>(cell_count, 0));
+        parallel_chunks(item_count, threads, range, [&](int, size_t w, size_t lo, size_t hi) {
             for (size_t i = lo; i < hi; ++i) cells_of(i, [&](size_t c) { ++count[w][c]; });
         });
         items.resize(offsets_from_counts(count, start, cell_count));
-        parallel_chunks(item_count, int(workers), std::max<size_t>(range, 1), [&](int, size_t w, size_t lo, size_t hi) {
+        parallel_chunks(item_count, threads, range, [&](int, size_t w, size_t lo, size_t hi) {
             for (size_t i = lo; i < hi; ++i) cells_of(i, [&](size_t c) { items[count[w][c]++] = static_cast<uint32_t>(i); });
         });
     }
@@ -82,27 +83,34 @@ struct CellLists {
     // counting pass records each range's cells in order, the filling pass
     // replays them (4 bytes a cell an item of scratch).
     template <class CellsOf>
-    void build_once(size_t cell_count, size_t item_count, CellsOf&& cells_of, int threads = 1) {
-        const size_t workers = std::clamp<size_t>(item_count / 8192, 1, size_t(worker_count(threads)));
-        const size_t range = std::max<size_t>((item_count + workers - 1) / std::max<size_t>(workers, 1), 1);
-        std::vector<std::vector<uint32_t>> count(workers, std::vector<uint32_t>(cell_count, 0));
-        std::vector<std::vector<uint32_t>> seq(workers);  // range w's cells, item after item
-        std::vector<uint32_t> item_end(item_count);      // where item i's cells end in its range's seq
-        parallel_chunks(item_count, int(workers), range, [&](int, size_t w, size_t lo, size_t hi) {
+    void build_once(size_t cell_count, size_t item_count, CellsOf&& cells_of, int threads = 1, int ranges_per_worker = 1) {
+        const size_t ranges = range_count(item_count, threads, ranges_per_worker);
+        const size_t range = std::max<size_t>((item_count + ranges - 1) / ranges, 1);
+        std::vector<std::vector<uint32_t>> count(ranges, std::vector<uint32_t>(cell_count, 0));
+        std::vector<std::vector<uint32_t>> seq(ranges);  // range w's cells, item after item
+        std::vector<uint32_t> item_end(item_count);     // where item i's cells end in its range's seq
+        parallel_chunks(item_count, threads, range, [&](int, size_t w, size_t lo, size_t hi) {
+            std::vector<uint32_t> cells;  // (a vector of this worker's own while it grows)
+            uint32_t* n = count[w].data();
             for (size_t i = lo; i < hi; ++i) {
                 cells_of(i, [&](size_t c) {
-                    ++count[w][c];
-                    seq[w].push_back(uint32_t(c));
+                    ++n[c];
+                    cells.push_back(uint32_t(c));
                 });
-                item_end[i] = uint32_t(seq[w].size());
+                item_end[i] = uint32_t(cells.size());
             }
+            seq[w] = std::move(cells);
         });
         items.resize(offsets_from_counts(count, start, cell_count));
-        parallel_chunks(item_count, int(workers), range, [&](int, size_t w, size_t lo, size_t hi) {
+        parallel_chunks(item_count, threads, range, [&](int, size_t w, size_t lo, size_t hi) {
             uint32_t k = 0;
             for (size_t i = lo; i < hi; ++i)
                 for (; k < item_end[i]; ++k) items[count[w][seq[w][k]]++] = static_cast<uint32_t>(i);
         });
+    }
+    // Ranges of at least 8192 items, ranges_per_worker a worker at most.
+    static size_t range_count(size_t item_count, int threads, int ranges_per_worker) {
+        return std::clamp<size_t>(item_count / 8192, 1, size_t(worker_count(threads)) * size_t(std::max(ranges_per_worker, 1)));
     }
     const uint32_t* begin(size_t c) const { return items.data() + start[c]; }
     const uint32_t* end(size_t c) const { return items.data() + start[c + 1]; }

@@ -104,62 +104,67 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     // (as for the world grid below). So do items ranked nearest first (by
     // s_lo, then triangle): every cell list then comes out in that order,
     // and a ray stops at the first item that starts beyond its point.
-    // rank[i] is the place of the i-th item in triangle order.
+    // by_rank[r] is the triangle of the r-th item.
     const bool many_queries = drawn * 16 > occ.item_count();
-    std::vector<uint32_t> rank;
+    std::vector<uint64_t> by_rank;
     if (many_queries) {
-        std::vector<uint64_t> keys(occ.items.size());
+        by_rank.resize(occ.items.size());
         parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
             size_t ni = n_items[c];
             for (size_t t = lo; t < hi; ++t)
-                if (roles[t] == kItem) keys[ni] = (uint64_t(float_order(s_lo_of(scene.triangles[t]))) << 32) | ni, ++ni;
+                if (roles[t] == kItem) by_rank[ni++] = (uint64_t(float_order(s_lo_of(scene.triangles[t]))) << 32) | t;
         });
-        sort_indexed_keys(keys);
-        rank.resize(keys.size());
-        for (uint32_t r = 0; r < keys.size(); ++r) rank[uint32_t(keys[r])] = r;
+        sort_indexed_keys(by_rank);
         occ.depth_ranked = true;
     }
+    // Triangle t as an occluder (an item with its image, or a global one).
+    auto make_item = [&](size_t t, Role r) {
+        const Triangle& T = scene.triangles[t];
+        const dvec3 Q1 = scene.positions[T.v[0]];
+        OccItem item{Q1, triangle_normal(Q1, scene.positions[T.v[1]], scene.positions[T.v[2]]), s_lo_of(T),
+                     float_above(std::max(std::max(s[T.v[0]], s[T.v[1]]), s[T.v[2]])), uint32_t(t)};
+        if (r == kGlobal) return item;
+        const dvec2 a = glm::min(px[T.v[0]], glm::min(px[T.v[1]], px[T.v[2]]));
+        const dvec2 b = glm::max(px[T.v[0]], glm::max(px[T.v[1]], px[T.v[2]]));
+        item.x_lo = float_below(a.x);  // image box, rounded outwards
+        item.y_lo = float_below(a.y);
+        item.x_hi = float_above(b.x);
+        item.y_hi = float_above(b.y);
+        const dvec2 far = glm::max(glm::abs(a), glm::abs(b));
+        if (far.x < 1e5 && far.y < 1e5) {
+            for (int k = 0; k < 3; ++k) {
+                item.px[k] = float(px[T.v[k]].x);
+                item.py[k] = float(px[T.v[k]].y);
+                const double len = glm::length(px[T.v[(k + 1) % 3]] - px[T.v[k]]);
+                item.inv_len[k] = len > 1e-6 ? float(1.0 / len) : 0.0f;
+            }
+            item.has_image = true;
+        }
+        return item;
+    };
+    // Written in order, place after place (ranked: each item's triangle
+    // read from where it is, rather than each item stored far from the last).
     parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
         size_t ni = n_items[c], ng = n_global[c];
         for (size_t t = lo; t < hi; ++t) {
             const Role r = roles[t];
-            if (r == kNone) continue;
-            const Triangle& T = scene.triangles[t];
-            const dvec3 Q1 = scene.positions[T.v[0]];
-            OccItem item{Q1, triangle_normal(Q1, scene.positions[T.v[1]], scene.positions[T.v[2]]),
-                         s_lo_of(T),
-                         float_above(std::max(std::max(s[T.v[0]], s[T.v[1]]), s[T.v[2]])), uint32_t(t)};
-            if (r == kGlobal) {
-                occ.global[ng++] = item;
-                continue;
-            }
-            const dvec2 a = glm::min(px[T.v[0]], glm::min(px[T.v[1]], px[T.v[2]]));
-            const dvec2 b = glm::max(px[T.v[0]], glm::max(px[T.v[1]], px[T.v[2]]));
-            item.x_lo = float_below(a.x);  // image box, rounded outwards
-            item.y_lo = float_below(a.y);
-            item.x_hi = float_above(b.x);
-            item.y_hi = float_above(b.y);
-            const dvec2 far = glm::max(glm::abs(a), glm::abs(b));
-            if (far.x < 1e5 && far.y < 1e5) {
-                for (int k = 0; k < 3; ++k) {
-                    item.px[k] = float(px[T.v[k]].x);
-                    item.py[k] = float(px[T.v[k]].y);
-                    const double len = glm::length(px[T.v[(k + 1) % 3]] - px[T.v[k]]);
-                    item.inv_len[k] = len > 1e-6 ? float(1.0 / len) : 0.0f;
-                }
-                item.has_image = true;
-            }
-            occ.items[rank.empty() ? ni : rank[ni]] = item;
-            ++ni;
+            if (r == kGlobal) occ.global[ng++] = make_item(t, r);
+            else if (r == kItem && !many_queries) occ.items[ni++] = make_item(t, r);
         }
     });
-    if (many_queries) occ.boxes.resize(occ.item_count());
-    parallel_chunks(occ.boxes.size(), threads, kChunk, [&](int, size_t, size_t lo, size_t hi) {
-        for (size_t i = lo; i < hi; ++i) {
-            const OccItem& it = occ.item(uint32_t(i));
-            occ.boxes[i] = {it.s_lo, it.s_hi, it.x_lo, it.y_lo, it.x_hi, it.y_hi};
+    if (many_queries) {
+        occ.boxes.resize(occ.item_count());
+        parallel_chunks(occ.items.size(), threads, kChunk, [&](int, size_t, size_t lo, size_t hi) {
+            for (size_t i = lo; i < hi; ++i) {
+                const OccItem& it = occ.items[i] = make_item(uint32_t(by_rank[i]), kItem);
+                occ.boxes[i] = {it.s_lo, it.s_hi, it.x_lo, it.y_lo, it.x_hi, it.y_hi};
+            }
+        });
+        for (size_t g = 0; g < occ.global.size(); ++g) {
+            const OccItem& it = occ.global[g];
+            occ.boxes[occ.items.size() + g] = {it.s_lo, it.s_hi, it.x_lo, it.y_lo, it.x_hi, it.y_hi};
         }
-    });
+    }
     if (brute) return occ;
     // Image cells for the rays (and pierce tests), world cells for pierce tests.
     occ.grid = ImageGrid(cam.width, cam.height, cell_size_for(cam, occ.items.size()));
@@ -197,7 +202,9 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     };
     // With many queries to come, each triangle's cells are found once (and
     // kept meanwhile); with few, found twice (no memory for them).
-    if (many_queries) occ.cells.build_once(occ.grid.cells(), occ.items.size(), image_cells, threads);
+    // (Ranked nearest first, the first items have the biggest images: many
+    // ranges even the workers' shares out.)
+    if (many_queries) occ.cells.build_once(occ.grid.cells(), occ.items.size(), image_cells, threads, 4);
     else occ.cells.build(occ.grid.cells(), occ.items.size(), image_cells, threads);
     // A world grid pays for itself when many drawn edges ask it for pierce
     // candidates (a CAD model); with few (a smooth mesh's silhouette), the
