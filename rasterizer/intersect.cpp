@@ -234,13 +234,15 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
     const std::vector<uint32_t> surface = within_surface ? std::vector<uint32_t>(N, 0) : surfaces(scene);
     if (!within_surface && std::all_of(surface.begin(), surface.end(), [&](uint32_t s) { return s == surface[0]; }))
         return {};
-    // Each triangle's data and grown box.
-    std::vector<Tri> tris(N);
+    // Each triangle's unit normal and grown box (its corners are read from
+    // the scene when a pair is tested: 24 bytes a triangle kept, not 112).
+    std::vector<dvec3> normal(N);
     std::vector<Box> boxes(N);
     parallel_chunks(N, threads, 8192, [&](int, size_t, size_t lo, size_t hi) {
         for (size_t i = lo; i < hi; ++i) {
-            tris[i] = tri_of(scene, uint32_t(i));
-            const dvec3* P = tris[i].P;
+            const Tri t = tri_of(scene, uint32_t(i));
+            normal[i] = t.n;
+            const dvec3* P = t.P;
             for (int k = 0; k < 3; ++k) {
                 boxes[i].lo[k] = float_down(std::min({P[0][k], P[1][k], P[2][k]}) - tol);
                 boxes[i].hi[k] = float_up(std::max({P[0][k], P[1][k], P[2][k]}) + tol);
@@ -265,8 +267,13 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
     std::vector<Item> ranked_items(N);  // by rank
     for (size_t r = 0; r < N; ++r) {
         const uint32_t t = by_x[r];
-        ranked_items[r] = {t, {tris[t].v[0], tris[t].v[1], tris[t].v[2]}, within_surface ? 0u : surface[t]};
+        const Triangle& T = scene.triangles[t];
+        ranked_items[r] = {t, {T.v[0], T.v[1], T.v[2]}, within_surface ? 0u : surface[t]};
     }
+    auto tri_with = [&](uint32_t t) {  // tri_of, its normal as made above
+        const Triangle& T = scene.triangles[t];
+        return Tri{{scene.positions[T.v[0]], scene.positions[T.v[1]], scene.positions[T.v[2]]}, normal[t], {T.v[0], T.v[1], T.v[2]}};
+    };
     constexpr size_t kChunk = 512;
     std::vector<std::vector<IntersectionSeg>> found((grid.cells() + kChunk - 1) / kChunk);
     parallel_chunks(grid.cells(), threads, kChunk, [&](int, size_t chunk, size_t c_lo, size_t c_hi) {
@@ -350,7 +357,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
                     if (shares_vertex(a.v, b.v)) continue;
                     const uint32_t i = std::min(a.tri, b.tri), j = std::max(a.tri, b.tri);
                     IntersectionSeg s;
-                    if (!cross_pair(tris[i], tris[j], tol, sine2, s.A, s.B)) continue;
+                    if (!cross_pair(tri_with(i), tri_with(j), tol, sine2, s.A, s.B)) continue;
                     s.tri[0] = i;
                     s.tri[1] = j;
                     out.push_back(s);
