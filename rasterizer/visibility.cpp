@@ -87,11 +87,14 @@ Occluders build_occluders(const Scene& scene, const Camera& cam, double diagonal
     std::vector<size_t> n_items(chunks + 1, 0), n_global(chunks + 1, 0);
     std::vector<Role> roles(nt);
     parallel_chunks(nt, threads, kChunk, [&](int, size_t c, size_t lo, size_t hi) {
+        size_t items = 0, global = 0;  // (counted here: chunks' counters side by side share a cache line)
         for (size_t t = lo; t < hi; ++t) {
             const Role r = roles[t] = role(scene.triangles[t]);
-            n_items[c + 1] += r == kItem;
-            n_global[c + 1] += r == kGlobal;
+            items += r == kItem;
+            global += r == kGlobal;
         }
+        n_items[c + 1] = items;
+        n_global[c + 1] = global;
     });
     for (size_t c = 0; c < chunks; ++c) {
         n_items[c + 1] += n_items[c];
