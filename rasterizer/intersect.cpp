@@ -277,7 +277,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
     constexpr size_t kChunk = 512;
     std::vector<std::vector<IntersectionSeg>> found((grid.cells() + kChunk - 1) / kChunk);
     parallel_chunks(grid.cells(), threads, kChunk, [&](int, size_t chunk, size_t c_lo, size_t c_hi) {
-        std::vector<IntersectionSeg>& out = found[chunk];
+        std::vector<IntersectionSeg> out;  // (moved to its slot at the end: the slots' headers share cache lines)
         std::vector<Item> items;
         std::vector<float> xlo, xhi, ylo, yhi, zlo, zhi;  // the cell's boxes, in rank order
         std::vector<uint32_t> sy, sz, surf;               // 1: the box starts in this cell on y / z; its surface
@@ -364,6 +364,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
                 }
             }
         }
+        found[chunk] = std::move(out);
     });
     // Concatenated and sorted by pair: every pair is found once.
     std::vector<IntersectionSeg> segs;

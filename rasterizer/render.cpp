@@ -116,21 +116,23 @@ void split_and_test(const Scene& scene, const Camera& cam, const EdgeSet& edges,
     const size_t triangle_edges = triangle_edge_count(edges);
     parallel_chunks(drawn.size(), workers, kChunk, [&](int w, size_t c, size_t lo, size_t hi) {
         SplitScratch& s = scratch[size_t(w)];
-        SplitCounts counts;  // (counted here, stored once: chunks side by side share cache lines)
+        SplitCounts counts;  // (counted and gathered here, stored once: chunks side by side share cache lines)
         RenderStats stats;
+        std::vector<Polyline> lines;
         for (size_t i = lo; i < hi; ++i) {
             if (opt.stage > 3 && opt.max_level < 0 && hidden_behind_faces(edges, triangle_edges, drawn[i], occ, s.cover_hint)) {
                 s.taus.assign({drawn[i].tau0, drawn[i].tau1});  // one piece, hidden: no cut can matter
                 ++counts.hidden_whole;
-                visible_runs(edges, cam, drawn[i], occ, s.taus, opt, true, chunk_lines[c], stats);
+                visible_runs(edges, cam, drawn[i], occ, s.taus, opt, true, lines, stats);
                 continue;
             }
             split_edge(scene, cam, edges, drawn[i], outlines, occ, s, s.taus, counts);  // split (problem 3)
-            if (opt.stage == 3) all_pieces(edges, drawn[i], s.taus, chunk_lines[c]);  // --stage 3: the pieces
-            else visible_runs(edges, cam, drawn[i], occ, s.taus, opt, false, chunk_lines[c], stats);  // rays (problem 4), merge
+            if (opt.stage == 3) all_pieces(edges, drawn[i], s.taus, lines);  // --stage 3: the pieces
+            else visible_runs(edges, cam, drawn[i], occ, s.taus, opt, false, lines, stats);  // rays (problem 4), merge
         }
         chunk_counts[c] = counts;
         chunk_stats[c] = stats;
+        chunk_lines[c] = std::move(lines);
         if (opt.progress) {
             const std::lock_guard<std::mutex> hold(progress_lock);
             done += hi - lo;
