@@ -84,8 +84,10 @@ uint32_t farthest_from_line(const Scene& scene, const Triangle& T, dvec3 A, dvec
 
 // Every triangle side grouped by its (min, max) vertex pair, pairs in
 // ascending order, each pair's triangles in ascending order: a counting sort
-// on the smaller vertex, then a small sort within each vertex's bucket.
-void group_sides(const Scene& scene, EdgeSet& out) {
+// on the smaller vertex, then a small sort within each vertex's bucket (side
+// by side, a range of vertices a chunk). The incident lists are the sorted
+// sides' triangles, in order.
+void group_sides(const Scene& scene, EdgeSet& out, int threads) {
     const size_t nv = scene.positions.size(), nt = scene.triangles.size();
     std::vector<uint32_t> start(nv + 1, 0);
     for (const Triangle& T : scene.triangles)
@@ -103,34 +105,50 @@ void group_sides(const Scene& scene, EdgeSet& out) {
             sides[fill[a]++] = {b, t};
         }
     }
-    out.edges.reserve(3 * nt / 2 + 16);
-    out.incident.reserve(3 * nt);
-    for (uint32_t a = 0; a < nv; ++a) {
-        Side* lo = sides.data() + start[a];
-        Side* hi = sides.data() + start[a + 1];
-        // Triangles were filled in order, so a stable sort on the other vertex
-        // keeps them ascending: an insertion sort for the usual small bucket
-        // (no buffer to allocate), std::stable_sort for a big fan.
-        if (hi - lo > 32) std::stable_sort(lo, hi, [](const Side& x, const Side& y) { return x.other < y.other; });
-        else for (Side* i = lo + (lo < hi); i < hi; ++i) {
-            const Side x = *i;
-            Side* j = i;
-            for (; j > lo && j[-1].other > x.other; --j) *j = j[-1];
-            *j = x;
+    // Each chunk of vertices: its buckets sorted and its pairs counted, then
+    // its edges written from the first slot the chunks before it leave.
+    constexpr size_t kVertices = 4096;
+    const size_t chunks = (nv + kVertices - 1) / kVertices;
+    std::vector<uint32_t> first_edge(chunks + 1, 0);
+    parallel_chunks(nv, threads, kVertices, [&](int, size_t k, size_t v0, size_t v1) {
+        uint32_t n = 0;
+        for (size_t a = v0; a < v1; ++a) {
+            Side* lo = sides.data() + start[a];
+            Side* hi = sides.data() + start[a + 1];
+            // Triangles were filled in order, so a stable sort on the other vertex
+            // keeps them ascending: an insertion sort for the usual small bucket
+            // (no buffer to allocate), std::stable_sort for a big fan.
+            if (hi - lo > 32) std::stable_sort(lo, hi, [](const Side& x, const Side& y) { return x.other < y.other; });
+            else for (Side* i = lo + (lo < hi); i < hi; ++i) {
+                const Side x = *i;
+                Side* j = i;
+                for (; j > lo && j[-1].other > x.other; --j) *j = j[-1];
+                *j = x;
+            }
+            for (const Side* g = lo; g < hi; ++g) n += g == lo || g->other != g[-1].other;
         }
-        for (Side* g = lo; g < hi;) {
-            Side* h = g;
-            while (h < hi && h->other == g->other) ++h;
-            Edge e;
-            e.a = a;
-            e.b = g->other;
-            e.first_incident = uint32_t(out.incident.size());
-            e.incident_count = uint32_t(h - g);
-            for (Side* i = g; i < h; ++i) out.incident.push_back(i->tri);
-            out.edges.push_back(e);
-            g = h;
+        first_edge[k + 1] = n;
+    });
+    for (size_t k = 0; k < chunks; ++k) first_edge[k + 1] += first_edge[k];
+    out.edges.resize(first_edge[chunks]);
+    out.incident.resize(sides.size());
+    parallel_chunks(nv, threads, kVertices, [&](int, size_t k, size_t v0, size_t v1) {
+        Edge* e = out.edges.data() + first_edge[k];
+        for (size_t j = start[v0]; j < start[v1]; ++j) out.incident[j] = sides[j].tri;
+        for (size_t a = v0; a < v1; ++a) {
+            const Side* hi = sides.data() + start[a + 1];
+            for (const Side* g = sides.data() + start[a]; g < hi;) {
+                const Side* h = g;
+                while (h < hi && h->other == g->other) ++h;
+                e->a = uint32_t(a);
+                e->b = g->other;
+                e->first_incident = uint32_t(g - sides.data());
+                e->incident_count = uint32_t(h - g);
+                ++e;
+                g = h;
+            }
         }
-    }
+    });
 }
 
 }  // namespace
@@ -138,7 +156,7 @@ void group_sides(const Scene& scene, EdgeSet& out) {
 EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bool all_edges, int threads) {
     const dvec2 crease_dir = crease_direction(crease_deg);
     EdgeSet out;
-    group_sides(scene, out);
+    group_sides(scene, out, threads);
 
     // Kind and outline of every edge from its triangles, in parallel.
     parallel_chunks(out.edges.size(), threads, 1 << 14, [&](int, size_t, size_t lo, size_t hi) {
@@ -185,19 +203,24 @@ EdgeSet build_edges(const Scene& scene, const Camera& cam, double crease_deg, bo
         extra_incident[boundary_edge[i]] = partner[i];
         ++out.paired_tjunctions;
     }
-    // Rebuild the incident lists with the partners added (edge order kept).
+    // Rebuild the incident lists with the partners added (edge order kept):
+    // each list moves on by the partners before it, then is copied, side by side.
     if (out.paired_tjunctions > 0) {
-        std::vector<uint32_t> incident;
-        incident.reserve(out.incident.size() + out.paired_tjunctions);
+        constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+        std::vector<uint32_t> incident(out.incident.size() + out.paired_tjunctions), first(out.edges.size());
+        uint32_t added = 0;
         for (size_t i = 0; i < out.edges.size(); ++i) {
-            Edge& e = out.edges[i];
-            const uint32_t first = uint32_t(incident.size());
-            incident.insert(incident.end(), out.incident.begin() + e.first_incident,
-                            out.incident.begin() + e.first_incident + e.incident_count);
-            if (extra_incident[i] != std::numeric_limits<uint32_t>::max()) incident.push_back(extra_incident[i]);
-            e.first_incident = first;
-            e.incident_count = uint32_t(incident.size() - first);
+            first[i] = out.edges[i].first_incident + added;
+            added += extra_incident[i] != kNone;
         }
+        parallel_chunks(out.edges.size(), threads, 1 << 14, [&](int, size_t, size_t lo, size_t hi) {
+            for (size_t i = lo; i < hi; ++i) {
+                Edge& e = out.edges[i];
+                std::copy_n(out.incident.begin() + e.first_incident, e.incident_count, incident.begin() + first[i]);
+                e.first_incident = first[i];
+                if (extra_incident[i] != kNone) incident[first[i] + e.incident_count++] = extra_incident[i];
+            }
+        });
         out.incident.swap(incident);
     }
 
