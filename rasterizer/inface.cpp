@@ -113,9 +113,22 @@ size_t settle_in_face_edges(const Scene& scene, const Camera& cam, double diagon
         return glm::i64vec3(floor64(q.x), floor64(q.y), floor64(q.z));
     };
     std::unordered_map<uint64_t, std::vector<uint32_t>> grid;
+    // Which cells near the scene's box hold probes, one bit a cell: most
+    // triangles' cells hold none, and are passed by without a hash lookup.
+    constexpr int64_t kPad = 4, kSide = 128 + 2 * kPad;
+    std::vector<uint64_t> occupied(size_t(kSide * kSide * kSide + 63) / 64, 0);
+    auto bit_of = [&](int64_t i, int64_t j, int64_t k) -> int64_t {  // -1: outside the bitmap
+        if (i < -kPad || j < -kPad || k < -kPad || i >= kSide - kPad || j >= kSide - kPad || k >= kSide - kPad) return -1;
+        return ((i + kPad) * kSide + (j + kPad)) * kSide + (k + kPad);
+    };
+    auto may_hold = [&](int64_t i, int64_t j, int64_t k) {
+        const int64_t b = bit_of(i, j, k);
+        return b < 0 || (occupied[size_t(b) / 64] >> (b % 64) & 1u) != 0;
+    };
     for (uint32_t i = 0; i < probes.size(); ++i) {
         const glm::i64vec3 c = cell(probes[i].Q);
         grid[cell_key(c.x, c.y, c.z)].push_back(i);
+        if (const int64_t b = bit_of(c.x, c.y, c.z); b >= 0) occupied[size_t(b) / 64] |= uint64_t(1) << (b % 64);
     }
     // For each probe, the nearest continuing triangle (smallest distance, then
     // index): per chunk of triangles, then the chunks' bests in chunk order
@@ -153,6 +166,7 @@ size_t settle_in_face_edges(const Scene& scene, const Camera& cam, double diagon
                 for (int64_t i = c0.x; i <= c1.x; ++i)
                     for (int64_t j = c0.y; j <= c1.y; ++j)
                         for (int64_t k = c0.z; k <= c1.z; ++k) {
+                            if (!may_hold(i, j, k)) continue;
                             auto it = grid.find(cell_key(i, j, k));
                             if (it != grid.end()) visit(it->second);
                         }
