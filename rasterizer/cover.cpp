@@ -157,19 +157,34 @@ bool hidden_whole(const Occluders& occ, const EdgeSet& edges, size_t triangle_ed
     if (!on_grid) return false;
     if (hint < occ.items.size() && holds_p1(hint, lo, hi) && occ.item(hint).image_holds(P2)) return true;
     // One pass over P1's cell, nearest first: a face holding the segment
-    // covers it; the first faces holding P1 start walks if none does.
+    // covers it; the first faces holding P1 start walks if none does. The
+    // boxes are compared in float arithmetic, exactly (float_floor/ceil):
+    // b < s_front, b.lo <= x and b.hi >= x as the doubles would have it.
     const size_t c = occ.grid.cell_of(P1);
+    const float front = float_ceil(s_front);
+    const float p1_lo[2] = {float_floor(P1.x), float_floor(P1.y)}, p1_hi[2] = {float_ceil(P1.x), float_ceil(P1.y)};
+    const float seg_lo[2] = {float_floor(lo.x), float_floor(lo.y)}, seg_hi[2] = {float_ceil(hi.x), float_ceil(hi.y)};
     uint32_t starts[kMaxStarts], n_starts = 0;
     for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it) {
-        if (occ.box(*it).s_lo >= s_front) break;  // nearest first: the rest start behind the limit
-        const bool start = n_starts < kMaxStarts;
-        if (!holds_p1(*it, start ? P1 : lo, start ? P1 : hi)) continue;
         const OccBox b = occ.box(*it);
-        if (b.x_lo <= lo.x && b.y_lo <= lo.y && b.x_hi >= hi.x && b.y_hi >= hi.y && occ.item(*it).image_holds(P2)) {
+        if (!(b.s_lo < front)) break;  // nearest first: the rest start behind the limit
+        const bool start = n_starts < kMaxStarts;
+        const float* need_lo = start ? p1_lo : seg_lo;
+        const float* need_hi = start ? p1_hi : seg_hi;
+        // Its box holds P1 (or, past the walks' starts, the whole segment).
+        if (!((b.s_hi < front) & (b.x_lo <= need_lo[0]) & (b.y_lo <= need_lo[1]) & (b.x_hi >= need_hi[0]) &
+              (b.y_hi >= need_hi[1])))
+            continue;
+        const OccItem& item = occ.item(*it);
+        if (!item.has_image || !(double(item.s_lo) > 1e-6 * s_max)) continue;
+        if (std::find(incident, incident + n_incident, item.tri) != incident + n_incident) continue;
+        if (!item.image_holds(P1)) continue;
+        if ((b.x_lo <= seg_lo[0]) & (b.y_lo <= seg_lo[1]) & (b.x_hi >= seg_hi[0]) & (b.y_hi >= seg_hi[1]) &&
+            item.image_holds(P2)) {
             hint = *it;
             return true;
         }
-        if (start) starts[n_starts++] = occ.item(*it).tri;
+        if (start) starts[n_starts++] = item.tri;
     }
     // Faces side by side under it: a walk across their shared sides.
     const Walk w{*occ.scene, occ.cam, edges, triangle_edges, incident, n_incident, s_front, 1e-6 * s_max};

@@ -163,6 +163,18 @@ namespace lw {
 // moves by at most 2^-24 |x|; the margin is 2^-20 |x| plus a hair.
 inline float float_below(double x) { return float(x - (std::abs(x) * 0x1p-20 + 1e-30)); }
 inline float float_above(double x) { return float(x + (std::abs(x) * 0x1p-20 + 1e-30)); }
+// The largest float <= x and the smallest float >= x, for comparing floats
+// with x exactly in float arithmetic: for a float f, f <= x exactly when
+// f <= float_floor(x), f >= x when f >= float_ceil(x), f < x when
+// f < float_ceil(x) (x not NaN).
+inline float float_floor(double x) {
+    const float f = float(x);
+    return double(f) > x ? std::nextafter(f, -HUGE_VALF) : f;
+}
+inline float float_ceil(double x) {
+    const float f = float(x);
+    return double(f) < x ? std::nextafter(f, HUGE_VALF) : f;
+}
 
 // Stage 6 (visibility.cpp): every triangle that may hide something, indexed
 // by the image cells its projection covers.

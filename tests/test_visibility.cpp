@@ -287,3 +287,29 @@ TEST(Visibility, ShortcutUnderTessellatedFacesEqualsBruteForce) {
         EXPECT_GT(a.stats.hidden_whole, 1000u);
     }
 }
+
+// The cover test's exact float comparisons: float_floor(x) is the largest
+// float <= x and float_ceil(x) the smallest float >= x, for doubles between
+// floats, on floats, beyond the float range and at zero.
+TEST(FloatBounds, FloorAndCeilAreTheNearestFloats) {
+    const double xs[] = {0.0, -0.0, 1.0, 0.1, -0.1, 1.0 / 3.0, -2.0 / 3.0, 1e-50, -1e-50, 123456.789,
+                         double(1.0f + 0x1p-23f), 1e39, -1e39, 1e300, -1e300, 3.4028235e38, 511.99999999};
+    for (double x : xs) {
+        const float lo = lw::float_floor(x), hi = lw::float_ceil(x);
+        EXPECT_LE(double(lo), x) << x;
+        EXPECT_GE(double(hi), x) << x;
+        // Nothing between: the next float past either is on x's other side (or x is a float).
+        if (double(lo) != x) {
+            EXPECT_GT(double(std::nextafter(lo, HUGE_VALF)), x) << x;
+        }
+        if (double(hi) != x) {
+            EXPECT_LT(double(std::nextafter(hi, -HUGE_VALF)), x) << x;
+        }
+        if (double(float(x)) == x) {
+            EXPECT_TRUE(lo == float(x) && hi == float(x)) << x;
+        }
+    }
+    EXPECT_EQ(lw::float_floor(1e300), 3.4028235e38f);  // the largest finite float
+    EXPECT_EQ(lw::float_ceil(1e300), HUGE_VALF);
+    EXPECT_EQ(lw::float_floor(0.1), 0.1f < 0.1 ? 0.1f : std::nextafter(0.1f, 0.0f));
+}
