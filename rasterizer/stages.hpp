@@ -4,7 +4,9 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <vector>
 
@@ -167,13 +169,20 @@ inline float float_above(double x) { return float(x + (std::abs(x) * 0x1p-20 + 1
 // with x exactly in float arithmetic: for a float f, f <= x exactly when
 // f <= float_floor(x), f >= x when f >= float_ceil(x), f < x when
 // f < float_ceil(x) (x not NaN).
+// (The next float by its bits, inline: std::nextafter is a library call.)
+inline float float_step_down(float f) {  // f not NaN, not -inf
+    if (f == 0.0f) return -std::numeric_limits<float>::denorm_min();
+    const uint32_t b = std::bit_cast<uint32_t>(f);
+    return std::bit_cast<float>(f > 0.0f ? b - 1 : b + 1);
+}
+inline float float_step_up(float f) { return -float_step_down(-f); }
 inline float float_floor(double x) {
     const float f = float(x);
-    return double(f) > x ? std::nextafter(f, -HUGE_VALF) : f;
+    return double(f) > x ? float_step_down(f) : f;
 }
 inline float float_ceil(double x) {
     const float f = float(x);
-    return double(f) < x ? std::nextafter(f, HUGE_VALF) : f;
+    return double(f) < x ? float_step_up(f) : f;
 }
 
 // Stage 6 (visibility.cpp): every triangle that may hide something, indexed
