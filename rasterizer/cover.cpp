@@ -139,52 +139,46 @@ bool hidden_whole(const Occluders& occ, const EdgeSet& edges, size_t triangle_ed
     // a part of its depth, so that the hit is not at either end of the ray).
     const double s_front = std::min(s_min - 2.0 * occ.near_touch, s_min - 1e-6 * s_max);
     if (!(s_front > 0.0)) return false;
-    // A face whose image holds P1 (its box holds the box lo-hi: one that
-    // holds P2 too covers the segment).
-    auto holds_p1 = [&](uint32_t i, dvec2 box_lo, dvec2 box_hi) {
-        const OccBox b = occ.box(i);
-        if (!(b.s_hi < s_front) || b.x_lo > box_lo.x || b.y_lo > box_lo.y || b.x_hi < box_hi.x || b.y_hi < box_hi.y) return false;
-        const OccItem& item = occ.item(i);
-        if (!item.has_image || !(double(item.s_lo) > 1e-6 * s_max)) return false;
-        if (std::find(incident, incident + n_incident, item.tri) != incident + n_incident) return false;
-        return item.image_holds(P1);
-    };
     const dvec2 lo = glm::min(P1, P2), hi = glm::max(P1, P2);
     // P1's cell lists every face whose image holds P1, if P1 is on the grid
     // (cell_of clamps): only then is the answer the same with or without the
     // hint, the face that covered the last edge.
     const bool on_grid = P1.x >= 0 && P1.y >= 0 && P1.x < occ.grid.nx * occ.grid.cell && P1.y < occ.grid.ny * occ.grid.cell;
     if (!on_grid) return false;
-    if (hint < occ.items.size() && holds_p1(hint, lo, hi) && occ.item(hint).image_holds(P2)) return true;
-    // One pass over P1's cell, nearest first: a face holding the segment
-    // covers it; the first faces holding P1 start walks if none does. The
-    // boxes are compared in float arithmetic, exactly (float_floor/ceil):
+    // The boxes are compared in float arithmetic, exactly (float_floor/ceil):
     // b < s_front, b.lo <= x and b.hi >= x as the doubles would have it.
-    const size_t c = occ.grid.cell_of(P1);
     const float front = float_ceil(s_front);
     const float p1_lo[2] = {float_floor(P1.x), float_floor(P1.y)}, p1_hi[2] = {float_ceil(P1.x), float_ceil(P1.y)};
     const float seg_lo[2] = {float_floor(lo.x), float_floor(lo.y)}, seg_hi[2] = {float_ceil(hi.x), float_ceil(hi.y)};
+    auto box_holds = [&](const OccBox& b, const float* need_lo, const float* need_hi) {
+        return (b.x_lo <= need_lo[0]) & (b.y_lo <= need_lo[1]) & (b.x_hi >= need_hi[0]) & (b.y_hi >= need_hi[1]);
+    };
+    // A face wholly nearer than s_front whose image holds P1, its box b
+    // holding need_lo-need_hi (the segment's box: one whose image holds P2
+    // too covers the segment).
+    auto holds_p1 = [&](uint32_t i, const OccBox& b, const float* need_lo, const float* need_hi) {
+        if (!((b.s_hi < front) & box_holds(b, need_lo, need_hi))) return false;
+        const OccItem& item = occ.item(i);
+        if (!item.has_image || !(double(item.s_lo) > 1e-6 * s_max)) return false;
+        if (std::find(incident, incident + n_incident, item.tri) != incident + n_incident) return false;
+        return item.image_holds(P1);
+    };
+    if (hint < occ.items.size() && holds_p1(hint, occ.box(hint), seg_lo, seg_hi) && occ.item(hint).image_holds(P2))
+        return true;
+    // One pass over P1's cell, nearest first: a face holding the segment
+    // covers it; the first faces holding P1 start walks if none does.
+    const size_t c = occ.grid.cell_of(P1);
     uint32_t starts[kMaxStarts], n_starts = 0;
     for (const uint32_t* it = occ.cells.begin(c); it != occ.cells.end(c); ++it) {
         const OccBox b = occ.box(*it);
         if (!(b.s_lo < front)) break;  // nearest first: the rest start behind the limit
-        const bool start = n_starts < kMaxStarts;
-        const float* need_lo = start ? p1_lo : seg_lo;
-        const float* need_hi = start ? p1_hi : seg_hi;
-        // Its box holds P1 (or, past the walks' starts, the whole segment).
-        if (!((b.s_hi < front) & (b.x_lo <= need_lo[0]) & (b.y_lo <= need_lo[1]) & (b.x_hi >= need_hi[0]) &
-              (b.y_hi >= need_hi[1])))
-            continue;
-        const OccItem& item = occ.item(*it);
-        if (!item.has_image || !(double(item.s_lo) > 1e-6 * s_max)) continue;
-        if (std::find(incident, incident + n_incident, item.tri) != incident + n_incident) continue;
-        if (!item.image_holds(P1)) continue;
-        if ((b.x_lo <= seg_lo[0]) & (b.y_lo <= seg_lo[1]) & (b.x_hi >= seg_hi[0]) & (b.y_hi >= seg_hi[1]) &&
-            item.image_holds(P2)) {
+        const bool start = n_starts < kMaxStarts;  // (past the walks' starts, only a face holding the segment helps)
+        if (!holds_p1(*it, b, start ? p1_lo : seg_lo, start ? p1_hi : seg_hi)) continue;
+        if (box_holds(b, seg_lo, seg_hi) && occ.item(*it).image_holds(P2)) {
             hint = *it;
             return true;
         }
-        if (start) starts[n_starts++] = item.tri;
+        if (start) starts[n_starts++] = occ.item(*it).tri;
     }
     // Faces side by side under it: a walk across their shared sides.
     const Walk w{*occ.scene, occ.cam, edges, triangle_edges, incident, n_incident, s_front, 1e-6 * s_max};
