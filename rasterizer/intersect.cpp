@@ -140,7 +140,12 @@ struct TriGrid {
 
     // (x >= lo[k] for every box corner: truncation is the floor. Any
     // monotonic binning finds every pair once: the spans use the same one.)
-    int16_t index(float x, int k) const { return int16_t(std::clamp(int((double(x) - lo[k]) * inv_h), 0, n[k] - 1)); }
+    // (Clamped before converting: a box corner beyond the float range is
+    // infinite, and inf - inf or inf * 0 is NaN, which goes to cell 0.)
+    int16_t index(float x, int k) const {
+        const double v = (double(x) - lo[k]) * inv_h;
+        return int16_t(v >= double(n[k] - 1) ? n[k] - 1 : v > 0.0 ? int(v) : 0);
+    }
     size_t cell(int x, int y, int z) const { return (size_t(z) * n[1] + y) * n[0] + x; }
     size_t cells() const { return size_t(n[0]) * n[1] * n[2]; }
     template <class F>
@@ -175,7 +180,8 @@ TriGrid make_grid(const std::vector<Box>& boxes, int threads) {
     g.inv_h = 1.0 / g.h;
     for (int k = 0; k < 3; ++k) {
         g.lo[k] = lo[k];
-        g.n[k] = std::clamp(int(std::ceil(ext[k] / g.h)), 1, 1024);
+        const double cells = std::ceil(ext[k] / g.h);  // (NaN for infinite boxes: one cell)
+        g.n[k] = cells >= 1024.0 ? 1024 : cells > 1.0 ? int(cells) : 1;
     }
     // Each item's cells, then the cell lists in two passes (count, then
     // fill): each worker takes a contiguous range of items and writes at
