@@ -32,9 +32,13 @@ struct Tri {
     dvec3 n;
     uint32_t v[3];
 };
-Tri tri_of(const Scene& scene, uint32_t t) {
+// Triangle t with the unit normal n (made by tri_of, or kept from it).
+Tri tri_with_normal(const Scene& scene, uint32_t t, dvec3 n) {
     const Triangle& T = scene.triangles[t];
-    Tri r{{scene.positions[T.v[0]], scene.positions[T.v[1]], scene.positions[T.v[2]]}, dvec3(0.0), {T.v[0], T.v[1], T.v[2]}};
+    return {{scene.positions[T.v[0]], scene.positions[T.v[1]], scene.positions[T.v[2]]}, n, {T.v[0], T.v[1], T.v[2]}};
+}
+Tri tri_of(const Scene& scene, uint32_t t) {
+    Tri r = tri_with_normal(scene, t, dvec3(0.0));
     r.n = glm::normalize(glm::cross(r.P[1] - r.P[0], r.P[2] - r.P[0]));
     return r;
 }
@@ -276,10 +280,6 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
         const Triangle& T = scene.triangles[t];
         ranked_items[r] = {t, {T.v[0], T.v[1], T.v[2]}, within_surface ? 0u : surface[t]};
     }
-    auto tri_with = [&](uint32_t t) {  // tri_of, its normal as made above
-        const Triangle& T = scene.triangles[t];
-        return Tri{{scene.positions[T.v[0]], scene.positions[T.v[1]], scene.positions[T.v[2]]}, normal[t], {T.v[0], T.v[1], T.v[2]}};
-    };
     constexpr size_t kChunk = 512;
     std::vector<std::vector<IntersectionSeg>> found((grid.cells() + kChunk - 1) / kChunk);
     parallel_chunks(grid.cells(), threads, kChunk, [&](int, size_t chunk, size_t c_lo, size_t c_hi) {
@@ -363,7 +363,7 @@ std::vector<IntersectionSeg> intersection_segments(const Scene& scene, double to
                     if (shares_vertex(a.v, b.v)) continue;
                     const uint32_t i = std::min(a.tri, b.tri), j = std::max(a.tri, b.tri);
                     IntersectionSeg s;
-                    if (!cross_pair(tri_with(i), tri_with(j), tol, sine2, s.A, s.B)) continue;
+                    if (!cross_pair(tri_with_normal(scene, i, normal[i]), tri_with_normal(scene, j, normal[j]), tol, sine2, s.A, s.B)) continue;
                     s.tri[0] = i;
                     s.tri[1] = j;
                     out.push_back(s);
